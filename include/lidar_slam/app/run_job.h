@@ -1,0 +1,42 @@
+#pragma once
+// One SLAM run over a sequence, writing a results folder. Shared by `run` and `compare`.
+#include <cstddef>
+#include <limits>
+#include <string>
+
+#include "lidar_slam/common/trajectory.h"
+#include "lidar_slam/config/config.h"
+
+namespace lidar_slam {
+
+struct RunRequest {
+  std::string input;            ///< sequence folder (see FrameSource)
+  std::string out_dir;          ///< results folder
+  std::string ground_method;    ///< overrides config.ground.method when non-empty
+  std::string times_file;       ///< optional explicit frame times
+  std::size_t first_frame = 0;  ///< --frames A:B (B exclusive)
+  std::size_t end_frame = std::numeric_limits<std::size_t>::max();
+  bool force = false;           ///< allow writing into an existing results folder
+  bool save_map = false;        ///< write map.pcd
+  bool quiet = false;           ///< no progress bar
+  std::string command_line;     ///< recorded in run.json
+};
+
+struct RunSummary {
+  std::string out_dir;
+  std::string ground_method;
+  std::size_t frames = 0;
+  double seconds = 0.0;
+  double hz = 0.0;
+  double path_length_m = 0.0;
+  std::size_t degenerate_frames = 0;
+  std::size_t skipped_frames = 0;
+  bool complete = false;  ///< false when interrupted
+  Trajectory trajectory;
+};
+
+/// Runs the whole pipeline and writes trajectory.tum, trajectory.kitti, times.txt,
+/// config.yaml, run.json (and map.pcd). Throws Error on bad input.
+RunSummary run_slam(const Config& config, const RunRequest& request);
+
+}  // namespace lidar_slam

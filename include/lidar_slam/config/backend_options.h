@@ -1,0 +1,59 @@
+#pragma once
+// Options of the back end: two-step odometry and scan-to-map mapping.
+// Defaults follow LeGO-LOAM (shared/reference/lego_loam.md sections 5-6).
+#include <string>
+
+#include "lidar_slam/config/field.h"
+
+namespace lidar_slam {
+
+struct OdometryOptions {
+  int max_iterations = 25;            ///< per step
+  int reassociate_every = 5;          ///< iterations between correspondence searches
+  double nearest_sq_dist = 25.0;      ///< m^2, k-d tree gate
+  double degeneracy_eigenvalue = 10.0;  ///< directions weaker than this are not moved along
+  bool deskew = false;                ///< constant-velocity de-skew (off for KITTI, pre-deskewed)
+  std::string robust_loss = "huber";  ///< none | huber | cauchy
+  double robust_loss_scale = 0.1;     ///< metres
+};
+
+template <class V>
+void visit(V& v, OdometryOptions& o) {
+  v.field("max_iterations", o.max_iterations, "iterations per step", 1.0, 1000.0);
+  v.field("reassociate_every", o.reassociate_every, "iterations between re-association", 1.0,
+          1000.0);
+  v.field("nearest_sq_dist", o.nearest_sq_dist, "m^2, correspondence gate", 0.0, 1e6);
+  v.field("degeneracy_eigenvalue", o.degeneracy_eigenvalue, "weak-direction threshold", 0.0, 1e9);
+  v.field("deskew", o.deskew, "constant-velocity de-skew");
+  v.field("robust_loss", o.robust_loss, "none | huber | cauchy");
+  v.field("robust_loss_scale", o.robust_loss_scale, "metres", 0.0, 100.0);
+}
+
+struct MappingOptions {
+  bool enabled = true;
+  int every_n_frames = 1;            ///< scan-to-map cadence (LeGO: about 3 at 10 Hz)
+  double keyframe_distance = 0.3;    ///< metres between keyframes
+  double keyframe_radius = 50.0;     ///< metres, local map from keyframes within this
+  int max_keyframes = 50;            ///< bound on local-map keyframes
+  double corner_leaf = 0.2;          ///< metres
+  double surf_leaf = 0.4;            ///< metres
+  int max_iterations = 10;
+  int min_residuals = 50;
+  double degeneracy_eigenvalue = 100.0;
+};
+
+template <class V>
+void visit(V& v, MappingOptions& o) {
+  v.field("enabled", o.enabled, "scan-to-map refinement on/off");
+  v.field("every_n_frames", o.every_n_frames, "scan-to-map cadence", 1.0, 1000.0);
+  v.field("keyframe_distance", o.keyframe_distance, "metres", 0.0, 100.0);
+  v.field("keyframe_radius", o.keyframe_radius, "metres", 0.0, 10000.0);
+  v.field("max_keyframes", o.max_keyframes, "local map bound", 1.0, 100000.0);
+  v.field("corner_leaf", o.corner_leaf, "metres", 0.0, 10.0);
+  v.field("surf_leaf", o.surf_leaf, "metres", 0.0, 10.0);
+  v.field("max_iterations", o.max_iterations, "scan-to-map iterations", 1.0, 1000.0);
+  v.field("min_residuals", o.min_residuals, "fewer residuals skip the update", 0.0, 1e6);
+  v.field("degeneracy_eigenvalue", o.degeneracy_eigenvalue, "weak-direction threshold", 0.0, 1e9);
+}
+
+}  // namespace lidar_slam

@@ -1,0 +1,52 @@
+#pragma once
+// A scan sequence on disk, streamed frame by frame: only the file list and the frame times
+// are held in memory, never the clouds of the whole sequence.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "lidar_slam/common/scan.h"
+
+namespace lidar_slam {
+
+struct FrameSourceOptions {
+  /// Explicit times file (one number in seconds per line, or KITTI date-time lines).
+  std::string times_file;
+  /// Used when no time source is found: frame i is at i * scan_period.
+  double scan_period = 0.1;
+};
+
+/// Accepts: a folder of .bin or .pcd files; a KITTI raw drive folder (velodyne_points/data/);
+/// a simulator output folder (frames/ + times.txt + labels/). Frames are sorted by the number
+/// in their file name. Times, first found wins: --times file, times.txt (seconds),
+/// velodyne_points/timestamps.txt (date-time), the drive's oxts/timestamps.txt, scan period.
+class FrameSource {
+ public:
+  static FrameSource open(const std::string& input, const FrameSourceOptions& options = {});
+
+  std::size_t size() const { return paths_.size(); }
+  const std::vector<std::string>& paths() const { return paths_; }
+  /// Seconds; for date-time sources, seconds since the first frame's midnight-based epoch.
+  const std::vector<double>& stamps() const { return stamps_; }
+  /// Human-readable description of where the times came from.
+  const std::string& time_source() const { return time_source_; }
+  /// Folder of per-frame .label files next to the frames, or empty.
+  const std::string& labels_dir() const { return labels_dir_; }
+  /// KITTI calibration folder (calib/ in the drive or the date folder above it), or empty.
+  const std::string& calib_dir() const { return calib_dir_; }
+  /// The folder the frames live in.
+  const std::string& frames_dir() const { return frames_dir_; }
+
+  /// Reads frame i (stamp and index filled in). Throws an input Error on bad data.
+  Scan read(std::size_t i) const;
+
+ private:
+  std::vector<std::string> paths_;
+  std::vector<double> stamps_;
+  std::string time_source_;
+  std::string labels_dir_;
+  std::string calib_dir_;
+  std::string frames_dir_;
+};
+
+}  // namespace lidar_slam

@@ -1,0 +1,30 @@
+#pragma once
+// SemanticKITTI-style per-point labels: one uint32 per point, the low 16 bits the class id.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace lidar_slam {
+
+namespace label_id {
+constexpr std::uint32_t kUnlabelled = 0;
+constexpr std::uint32_t kCar = 10;
+constexpr std::uint32_t kRoad = 40;
+constexpr std::uint32_t kParking = 44;
+constexpr std::uint32_t kSidewalk = 48;
+constexpr std::uint32_t kOtherGround = 49;
+constexpr std::uint32_t kBuilding = 50;
+constexpr std::uint32_t kVegetation = 70;
+constexpr std::uint32_t kTerrain = 72;
+constexpr std::uint32_t kPole = 80;
+constexpr std::uint32_t kCeiling = 90;  ///< not in SemanticKITTI; indoor scenes of the simulator
+constexpr std::uint32_t kTable = 91;    ///< not in SemanticKITTI; indoor scenes of the simulator
+}  // namespace label_id
+
+/// True for the SemanticKITTI ground classes (road, parking, sidewalk, other-ground, terrain).
+bool is_ground_label(std::uint32_t label);
+
+std::vector<std::uint32_t> read_labels(const std::string& path);
+void write_labels(const std::string& path, const std::vector<std::uint32_t>& labels);
+
+}  // namespace lidar_slam

@@ -1,0 +1,65 @@
+// lidar_slam: parse, call, print. Everything else lives in the libraries.
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+#include <map>
+#include <string>
+
+#include "commands.h"
+#include "lidar_slam/common/error.h"
+
+int main(int argc, char** argv) {
+  using namespace lidar_slam;
+  CLI::App app{"lidar_slam: run, score and compare LiDAR SLAM with different ground extractors"};
+  app.set_version_flag("--version", std::string("lidar_slam ") + LIDAR_SLAM_VERSION);
+  app.require_subcommand(1);
+  app.footer(
+      "Examples:\n"
+      "  lidar_slam simulate --scenario data_samples/scenarios/demo.yaml --out demo\n"
+      "  lidar_slam run --config configs/vlp16.yaml --input demo --ground refined --out runs/demo\n"
+      "  lidar_slam eval --trajectory runs/demo/trajectory.tum --gt-poses demo/poses.tum\n"
+      "  lidar_slam compare --config configs/vlp16.yaml --input demo --gps demo/gps.nmea "
+      "--out cmp\n"
+      "Exit codes: 0 ok, 1 internal error, 2 usage or input error, 3 drift regression.");
+
+  std::map<const CLI::App*, cli::Action> actions;
+  auto add = [&](cli::Action (*adder)(CLI::App&)) {
+    const std::size_t before = app.get_subcommands({}).size();
+    cli::Action action = adder(app);
+    actions[app.get_subcommands({}).at(before)] = std::move(action);
+  };
+  add(cli::add_run_command);
+  add(cli::add_eval_command);
+  add(cli::add_compare_command);
+  add(cli::add_ground_command);
+  add(cli::add_simulate_command);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return exit_code::kBadInput;
+  }
+
+  try {
+    for (const auto& [sub, action] : actions) {
+      if (sub->parsed()) return action();
+    }
+    return exit_code::kBadInput;
+  } catch (const Error& e) {
+    std::cerr << "lidar_slam: error: " << e.what() << "\n";
+    return e.kind() == ErrorKind::kInternal ? exit_code::kInternal : exit_code::kBadInput;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "lidar_slam: error: out of memory\n";
+    return exit_code::kInternal;
+  } catch (const std::exception& e) {
+    std::cerr << "lidar_slam: internal error: " << e.what() << "\n";
+    return exit_code::kInternal;
+  }
+}
