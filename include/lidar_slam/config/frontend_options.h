@@ -28,6 +28,9 @@ struct RefinedGroundOptions {
   double seed_row_fraction = 0.25;    ///< lowest fraction of rows whose cells are seeds
   double angle_threshold_deg = 10.0;  ///< max vertical angle between joined neighbours
   int min_cluster_size = 100;         ///< clusters with more points than this are ground
+  /// Same-row neighbours further apart than this in height are not joined: a ring stepping
+  /// from the floor onto a table top or a kerb sees a small slope over a long gap.
+  double max_height_step = 0.1;  ///< metres
 };
 
 template <class V>
@@ -36,18 +39,19 @@ void visit(V& v, RefinedGroundOptions& o) {
           1.0);
   v.field("angle_threshold_deg", o.angle_threshold_deg, "max vertical angle between neighbours",
           0.0, 90.0);
-  v.field("min_cluster_size", o.min_cluster_size, "clusters larger than this are ground", 0.0,
-          1e7);
+  v.field("min_cluster_size", o.min_cluster_size, "clusters larger than this are ground", 0.0, 1e7);
+  v.field("max_height_step", o.max_height_step, "metres, max height step between same-row cells",
+          0.0, 10.0);
 }
 
 /// Zermas et al. 2017 ground plane fitting (reference section 7).
 struct GpfGroundOptions {
-  int segments = 3;               ///< slices along x
-  int iterations = 3;             ///< plane refits per slice
-  int num_lpr = 20;               ///< points averaged for the lowest point representative
-  double seed_threshold = 0.4;    ///< metres above the LPR that seed the first fit
+  int segments = 3;                 ///< slices along x
+  int iterations = 3;               ///< plane refits per slice
+  int num_lpr = 20;                 ///< points averaged for the lowest point representative
+  double seed_threshold = 0.4;      ///< metres above the LPR that seed the first fit
   double distance_threshold = 0.2;  ///< metres from the plane that count as ground
-  double sensor_height = 1.73;    ///< metres; points below -1.5 x this are dropped as reflections
+  double sensor_height = 1.73;      ///< metres; points below -1.5 x this are dropped as reflections
 };
 
 template <class V>
@@ -99,8 +103,8 @@ struct FeatureOptions {
   int sharp_per_region = 2;
   int less_sharp_per_region = 20;
   int flat_per_region = 4;
-  double less_flat_leaf = 0.2;   ///< metres, voxel leaf of the less-flat cloud
-  double occlusion_gap = 0.3;    ///< metres
+  double less_flat_leaf = 0.2;  ///< metres, voxel leaf of the less-flat cloud
+  double occlusion_gap = 0.3;   ///< metres
   double parallel_beam_ratio = 0.02;
 };
 
@@ -110,8 +114,8 @@ void visit(V& v, FeatureOptions& o) {
   v.field("surf_threshold", o.surf_threshold, "curvature below this can be a flat", 0.0, 1e9);
   v.field("sub_regions", o.sub_regions, "sub-regions per row", 1.0, 64.0);
   v.field("sharp_per_region", o.sharp_per_region, "sharp edges per sub-region", 0.0, 1000.0);
-  v.field("less_sharp_per_region", o.less_sharp_per_region, "less-sharp edges per sub-region",
-          0.0, 1000.0);
+  v.field("less_sharp_per_region", o.less_sharp_per_region, "less-sharp edges per sub-region", 0.0,
+          1000.0);
   v.field("flat_per_region", o.flat_per_region, "flat points per sub-region", 0.0, 1000.0);
   v.field("less_flat_leaf", o.less_flat_leaf, "metres", 0.0, 10.0);
   v.field("occlusion_gap", o.occlusion_gap, "metres", 0.0, 10.0);

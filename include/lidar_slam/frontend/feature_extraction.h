@@ -1,0 +1,24 @@
+#pragma once
+// LOAM curvature features over LeGO-LOAM's segmented cloud (shared/reference/lego_loam.md
+// section 4): edges never from ground, flats only from ground.
+#include "lidar_slam/config/frontend_options.h"
+#include "lidar_slam/frontend/features.h"
+#include "lidar_slam/frontend/range_image.h"
+#include "lidar_slam/frontend/segmentation.h"
+
+namespace lidar_slam {
+
+/// scan_period turns per-point times into sweep fractions (FeaturePoint::time).
+Features extract_features(const RangeImage& image, const SegmentedCloud& cloud,
+                          const FeatureOptions& options, double scan_period);
+
+/// Voxel-grid downsampling: one point per occupied voxel at the centroid of its members,
+/// voxels in ascending (x, y, z) index order, like pcl::VoxelGrid but deterministic without
+/// PCL's point type. The row, column, time and flag of the first member are kept.
+FeatureCloud voxel_filter(const FeatureCloud& cloud, double leaf);
+
+/// The cell of a feature point, for turning range-image cells into FeaturePoints.
+FeaturePoint make_feature_point(const RangeImage& image, int cell, double scan_period,
+                                float curvature, bool ground);
+
+}  // namespace lidar_slam

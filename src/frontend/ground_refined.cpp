@@ -1,0 +1,107 @@
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "lidar_slam/frontend/ground_methods.h"
+
+namespace lidar_slam {
+namespace {
+
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+/// The join tests of one extraction, with the thresholds pre-computed.
+class JoinRule {
+ public:
+  JoinRule(const RangeImage& image, const RefinedGroundOptions& options)
+      : image_(image),
+        tan_threshold_(static_cast<float>(std::tan(options.angle_threshold_deg * kDegToRad))),
+        max_height_step_(static_cast<float>(options.max_height_step)) {}
+
+  /// The segment between two cells rises less than the angle threshold from the horizontal.
+  bool flat(int a, int b) const {
+    const Eigen::Vector3f d = point(b) - point(a);
+    return std::abs(d.z()) < tan_threshold_ * std::hypot(d.x(), d.y());
+  }
+
+  /// Moving up one row: the paper's vertical angle between the two neighbours.
+  bool join_vertical(int from, int to) const { return flat(from, to); }
+
+  /// Moving along a row: the segment is short and level, and the cell stepped onto is itself
+  /// flat in the radial direction (towards its lower neighbour, or its upper one in row 0).
+  /// A ring is level along walls too, so the first two tests alone would let the ground leak
+  /// sideways onto the base ring of every wall.
+  bool join_same_row(int from, int to, int row, int col) const {
+    const Eigen::Vector3f d = point(to) - point(from);
+    if (std::abs(d.z()) > max_height_step_ || !flat(from, to)) return false;
+    if (row > 0 && image_.valid(image_.index(row - 1, col))) {
+      return flat(image_.index(row - 1, col), to);
+    }
+    if (row + 1 < image_.rows && image_.valid(image_.index(row + 1, col))) {
+      return flat(to, image_.index(row + 1, col));
+    }
+    return true;
+  }
+
+ private:
+  const Eigen::Vector3f& point(int cell) const {
+    return image_.point[static_cast<std::size_t>(cell)];
+  }
+
+  const RangeImage& image_;
+  float tan_threshold_;
+  float max_height_step_;
+};
+
+}  // namespace
+
+GroundLabels RefinedGroundExtractor::extract(const RangeImage& image) const {
+  GroundLabels labels = empty_ground_labels(image);
+  if (image.rows == 0 || image.cols == 0) return labels;
+  const JoinRule rule(image, options_);
+  const int seed_rows = std::min(
+      image.rows, static_cast<int>(std::ceil(image.rows * options_.seed_row_fraction - 1e-9)));
+  // Marked when queued, so every cell belongs to one cluster at most (the paper's pseudo-code
+  // has no visited mark and would queue cells forever).
+  std::vector<std::uint8_t> visited(image.range.size(), 0);
+  std::vector<int> cluster;
+  cluster.reserve(image.range.size());
+
+  // Seeds nearest first: row 0 before row 1, so clusters grow from near to far.
+  for (int seed_row = 0; seed_row < seed_rows; ++seed_row) {
+    for (int seed_col = 0; seed_col < image.cols; ++seed_col) {
+      const int seed = image.index(seed_row, seed_col);
+      if (!image.valid(seed) || visited[static_cast<std::size_t>(seed)]) continue;
+      visited[static_cast<std::size_t>(seed)] = 1;
+      cluster.clear();
+      cluster.push_back(seed);
+      // The cluster vector doubles as the FIFO queue: cells are appended once and read in order.
+      for (std::size_t head = 0; head < cluster.size(); ++head) {
+        const int cell = cluster[head];
+        const int row = cell / image.cols;
+        const int col = cell % image.cols;
+        auto try_join = [&](int to_row, int to_col, bool vertical) {
+          const int to = image.index(to_row, to_col);
+          if (visited[static_cast<std::size_t>(to)] || !image.valid(to)) return;
+          const bool joined = vertical ? rule.join_vertical(cell, to)
+                                       : rule.join_same_row(cell, to, to_row, to_col);
+          if (!joined) return;
+          visited[static_cast<std::size_t>(to)] = 1;
+          cluster.push_back(to);
+        };
+        // Up and sideways only, never back down: ground is grown away from the sensor, so a
+        // table top seen above the seed rows is never entered from the floor behind it.
+        if (row + 1 < image.rows) try_join(row + 1, col, true);
+        try_join(row, col == 0 ? image.cols - 1 : col - 1, false);
+        try_join(row, col + 1 == image.cols ? 0 : col + 1, false);
+      }
+      if (cluster.size() > static_cast<std::size_t>(options_.min_cluster_size)) {
+        for (int cell : cluster)
+          labels.cells[static_cast<std::size_t>(cell)] = GroundLabel::kGround;
+      }
+    }
+  }
+  return labels;
+}
+
+}  // namespace lidar_slam

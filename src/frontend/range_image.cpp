@@ -1,0 +1,91 @@
+#include "lidar_slam/frontend/range_image.h"
+
+#include <cmath>
+#include <cstddef>
+
+#include "lidar_slam/frontend/elevation_table.h"
+
+namespace lidar_slam {
+
+Eigen::Isometry3f mount_transform(const ExtrinsicOptions& mount) {
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  const Eigen::Matrix3d rotation =
+      (Eigen::AngleAxisd(mount.yaw_deg * kDeg, Eigen::Vector3d::UnitZ()) *
+       Eigen::AngleAxisd(mount.pitch_deg * kDeg, Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(mount.roll_deg * kDeg, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
+  Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
+  transform.linear() = rotation;
+  transform.translation() = Eigen::Vector3d(mount.x, mount.y, mount.z);
+  return transform.cast<float>();
+}
+
+namespace {
+
+int column_from_yaw(float yaw_rad, int cols) {
+  constexpr float kInvTwoPi = 0.15915494309189533577F;
+  int col =
+      static_cast<int>(std::lround(yaw_rad * kInvTwoPi * static_cast<float>(cols))) + cols / 2;
+  if (col >= cols) col -= cols;
+  if (col < 0) col += cols;
+  return col;
+}
+
+}  // namespace
+
+int azimuth_column(float x, float y, int cols) { return column_from_yaw(std::atan2(y, x), cols); }
+
+RangeImage project_scan(const Scan& scan, const SensorOptions& sensor) {
+  RangeImage image;
+  image.rows = sensor.rows;
+  image.cols = sensor.columns;
+  const auto cells = static_cast<std::size_t>(image.rows) * static_cast<std::size_t>(image.cols);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  image.range.assign(cells, std::numeric_limits<float>::infinity());
+  image.point.assign(cells, Eigen::Vector3f::Constant(nan));
+  image.time.assign(cells, nan);
+  image.source_index.assign(cells, -1);
+  image.row_elevation_deg = elevation_table(sensor);
+
+  const std::vector<Point>& points = scan.points;
+  std::vector<float> yaw(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) yaw[i] = std::atan2(points[i].y, points[i].x);
+
+  std::vector<std::int16_t> scan_order_rows;
+  if (scan.has_ring) {
+    image.row_source = "ring";
+  } else {
+    scan_order_rows = rows_from_scan_order(points, yaw, image.rows);
+    image.row_source = scan_order_rows.empty() ? "elevation" : "scan-order";
+  }
+
+  const Eigen::Isometry3f mount = mount_transform(sensor.mount);
+  const auto min_range = static_cast<float>(sensor.min_range);
+  const auto max_range = static_cast<float>(sensor.max_range);
+  constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Point& p = points[i];
+    const float horizontal_sq = p.x * p.x + p.y * p.y;
+    const float range = std::sqrt(horizontal_sq + p.z * p.z);
+    if (!(range >= min_range && range <= max_range)) continue;
+    int row = -1;
+    if (scan.has_ring) {
+      row = p.ring;
+    } else if (!scan_order_rows.empty()) {
+      row = scan_order_rows[i];
+    } else {
+      row = nearest_row(image.row_elevation_deg,
+                        std::atan2(p.z, std::sqrt(horizontal_sq)) * kRadToDeg);
+    }
+    if (row < 0 || row >= image.rows) continue;
+    const auto cell =
+        static_cast<std::size_t>(image.index(row, column_from_yaw(yaw[i], image.cols)));
+    image.range[cell] = range;
+    image.point[cell] = mount * Eigen::Vector3f(p.x, p.y, p.z);
+    image.time[cell] = p.time;
+    image.source_index[cell] = static_cast<std::int32_t>(i);
+  }
+  return image;
+}
+
+}  // namespace lidar_slam
