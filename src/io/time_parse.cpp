@@ -1,7 +1,6 @@
 #include "lidar_slam/io/time_parse.h"
 
 #include <cctype>
-#include <cstdlib>
 
 namespace lidar_slam {
 
@@ -29,13 +28,41 @@ bool read_int(const std::string& s, std::size_t pos, std::size_t len, int& out) 
   return true;
 }
 
+bool is_leap_year(int year) { return (year % 4 == 0 && year % 100 != 0) || year % 400 == 0; }
+
+int days_in_month(int year, int month) {
+  static constexpr int kDays[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+  return month == 2 && is_leap_year(year) ? 29 : kDays[month - 1];
+}
+
+std::string trimmed(const std::string& raw) {
+  const std::size_t first = raw.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos) return {};
+  const std::size_t last = raw.find_last_not_of(" \t\r\n");
+  return raw.substr(first, last - first + 1);
+}
+
+// The fraction is summed as an integer and divided once, so nanosecond digits keep their
+// value instead of collecting one rounding error per digit. Digits beyond 18 are below
+// double resolution and would overflow the integer, so they are checked but not summed.
+std::optional<double> parse_fraction(const std::string& digits) {
+  if (digits.empty()) return std::nullopt;
+  std::int64_t numerator = 0;
+  double denominator = 1.0;
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (!std::isdigit(static_cast<unsigned char>(digits[i]))) return std::nullopt;
+    if (i < 18) {
+      numerator = numerator * 10 + (digits[i] - '0');
+      denominator *= 10.0;
+    }
+  }
+  return static_cast<double>(numerator) / denominator;
+}
+
 }  // namespace
 
 std::optional<double> parse_datetime_seconds(const std::string& raw) {
-  std::size_t first = raw.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos) return std::nullopt;
-  std::size_t last = raw.find_last_not_of(" \t\r\n");
-  const std::string s = raw.substr(first, last - first + 1);
+  const std::string s = trimmed(raw);
   int year, month, day, hour, minute, second;
   if (s.size() < 19 || s[4] != '-' || s[7] != '-' || (s[10] != ' ' && s[10] != 'T') ||
       s[13] != ':' || s[16] != ':') {
@@ -45,18 +72,17 @@ std::optional<double> parse_datetime_seconds(const std::string& raw) {
       !read_int(s, 11, 2, hour) || !read_int(s, 14, 2, minute) || !read_int(s, 17, 2, second)) {
     return std::nullopt;
   }
-  if (month < 1 || month > 12 || day < 1 || day > 31 || hour > 23 || minute > 59 || second > 60) {
+  // second == 60 is a leap second as written by UTC clocks; it maps onto the next second.
+  if (month < 1 || month > 12 || day < 1 || day > days_in_month(year, month) || hour > 23 ||
+      minute > 59 || second > 60) {
     return std::nullopt;
   }
   double fraction = 0.0;
   if (s.size() > 19) {
     if (s[19] != '.') return std::nullopt;
-    double scale = 0.1;
-    for (std::size_t i = 20; i < s.size(); ++i) {
-      if (!std::isdigit(static_cast<unsigned char>(s[i]))) return std::nullopt;
-      fraction += (s[i] - '0') * scale;
-      scale *= 0.1;
-    }
+    const std::optional<double> parsed = parse_fraction(s.substr(20));
+    if (!parsed) return std::nullopt;
+    fraction = *parsed;
   }
   const double days = static_cast<double>(days_from_civil(year, month, day));
   return days * 86400.0 + hour * 3600.0 + minute * 60.0 + second + fraction;

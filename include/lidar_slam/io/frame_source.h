@@ -18,15 +18,19 @@ struct FrameSourceOptions {
 
 /// Accepts: a folder of .bin or .pcd files; a KITTI raw drive folder (velodyne_points/data/);
 /// a simulator output folder (frames/ + times.txt + labels/). Frames are sorted by the number
-/// in their file name. Times, first found wins: --times file, times.txt (seconds),
-/// velodyne_points/timestamps.txt (date-time), the drive's oxts/timestamps.txt, scan period.
+/// in their file name (numerically: 2 before 10). Times, first found wins: --times file,
+/// times.txt (seconds), velodyne_points/timestamps.txt (date-time), the drive's
+/// oxts/timestamps.txt (KITTI sync data: frame i is OXTS record i), i * scan period.
+/// A times file must hold one strictly increasing time per frame; decreasing or duplicate
+/// times are input errors at their line (the file must be fixed, not guessed around).
 class FrameSource {
  public:
   static FrameSource open(const std::string& input, const FrameSourceOptions& options = {});
 
   std::size_t size() const { return paths_.size(); }
   const std::vector<std::string>& paths() const { return paths_; }
-  /// Seconds; for date-time sources, seconds since the first frame's midnight-based epoch.
+  /// Seconds: since the Unix epoch (UTC) for date-time sources (KITTI timestamps.txt), as
+  /// written for plain-number files, i * scan_period otherwise. Strictly increasing.
   const std::vector<double>& stamps() const { return stamps_; }
   /// Human-readable description of where the times came from.
   const std::string& time_source() const { return time_source_; }

@@ -1,0 +1,66 @@
+#include "lidar_slam/io/point_cloud_io.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <system_error>
+
+#include <pcl/console/print.h>
+
+#include "lidar_slam/common/error.h"
+#include "point_cloud_io_detail.h"
+
+namespace lidar_slam {
+
+namespace detail {
+
+void add_return(Scan& scan, const Point& p) {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) ||
+      !std::isfinite(p.intensity)) {
+    ++scan.dropped_nonfinite;
+    return;
+  }
+  if (p.x == 0.F && p.y == 0.F && p.z == 0.F) {
+    ++scan.dropped_origin;
+    return;
+  }
+  scan.points.push_back(p);
+}
+
+std::uint64_t file_size_or_throw(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) throw_input_error(path, -1, "no such file");
+  if (!fs::is_regular_file(status)) throw_input_error(path, -1, "not a regular file");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) throw_input_error(path, -1, "cannot read the file size: " + ec.message());
+  return static_cast<std::uint64_t>(size);
+}
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+void silence_pcl() {
+  static const bool silenced = [] {
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+    return true;
+  }();
+  (void)silenced;
+}
+
+}  // namespace detail
+
+Scan read_scan(const std::string& path) {
+  const std::string ext = detail::lower_extension(path);
+  if (ext == ".bin") return read_kitti_bin(path);
+  if (ext == ".pcd") return read_pcd(path);
+  throw_input_error(path, -1, "unknown scan format '" + ext + "' (expected .bin or .pcd)");
+}
+
+}  // namespace lidar_slam

@@ -1,0 +1,302 @@
+#include "lidar_slam/io/point_cloud_io.h"
+
+#include <gtest/gtest.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_types.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "lidar_slam/common/error.h"
+#include "scratch_dir.h"
+
+namespace lidar_slam {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::bytes_of;
+using testing::scratch_dir;
+using testing::write_file;
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+Point make_point(float x, float y, float z, float intensity, std::int16_t ring = -1,
+                 float time = kNaN) {
+  Point p;
+  p.x = x;
+  p.y = y;
+  p.z = z;
+  p.intensity = intensity;
+  p.ring = ring;
+  p.time = time;
+  return p;
+}
+
+std::string floats(std::initializer_list<float> values) {
+  std::string out;
+  for (const float v : values) out += bytes_of(v);
+  return out;
+}
+
+// Runs f, which must throw an input Error; returns it for checks on message and location.
+template <class F>
+Error input_error_of(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kInput) << e.what();
+    return e;
+  }
+  ADD_FAILURE() << "no Error thrown";
+  return Error(ErrorKind::kInternal, "none");
+}
+
+std::string pcd_header(const std::string& fields, const std::string& sizes,
+                       const std::string& types, std::size_t points, const std::string& data) {
+  const std::string n = std::to_string(points);
+  return "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS " + fields + "\nSIZE " +
+         sizes + "\nTYPE " + types + "\nWIDTH " + n +
+         "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + n + "\nDATA " + data + "\n";
+}
+
+TEST(KittiBin, RoundTripKeepsEveryValue) {
+  const fs::path file = scratch_dir() / "scan.bin";
+  const std::vector<Point> points = {make_point(1.5F, -2.25F, 0.125F, 0.5F),
+                                     make_point(-80.F, 3.F, -1.75F, 1.F),
+                                     make_point(0.F, 0.F, 0.001F, 0.F)};
+  write_kitti_bin(file.string(), points);
+  EXPECT_EQ(fs::file_size(file), 3 * 16U);
+  const Scan scan = read_kitti_bin(file.string());
+  ASSERT_EQ(scan.points.size(), points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    EXPECT_EQ(scan.points[i].x, points[i].x);
+    EXPECT_EQ(scan.points[i].y, points[i].y);
+    EXPECT_EQ(scan.points[i].z, points[i].z);
+    EXPECT_EQ(scan.points[i].intensity, points[i].intensity);
+    EXPECT_EQ(scan.points[i].ring, -1);
+    EXPECT_TRUE(std::isnan(scan.points[i].time));
+  }
+  EXPECT_FALSE(scan.has_ring);
+  EXPECT_FALSE(scan.has_time);
+  EXPECT_EQ(scan.path, file.string());
+}
+
+TEST(KittiBin, TruncatedRecordIsAnErrorAtItsOffset) {
+  const fs::path file = scratch_dir() / "cut.bin";
+  write_file(file, floats({1, 2, 3, 0.5F, 4, 5, 6, 0.25F}) + "\x01\x02\x03\x04\x05");
+  const Error e = input_error_of([&] { read_kitti_bin(file.string()); });
+  EXPECT_EQ(e.where().file, file.string());
+  EXPECT_EQ(e.where().offset, 32);
+  EXPECT_NE(e.message().find("multiple of 16"), std::string::npos) << e.message();
+}
+
+TEST(KittiBin, NonFiniteAndOriginPointsAreDroppedAndCounted) {
+  const fs::path file = scratch_dir() / "dirty.bin";
+  write_file(file, floats({1, 2, 3, 0.1F, kNaN, 1, 1, 0,    1, kInf, 1, 0,
+                           0, 0, 0, 0,    4,    5, 6, 0.2F, 1, 1,    1, -kInf}));
+  const Scan scan = read_kitti_bin(file.string());
+  ASSERT_EQ(scan.points.size(), 2U);
+  EXPECT_EQ(scan.points[0].x, 1.F);
+  EXPECT_EQ(scan.points[1].x, 4.F);
+  EXPECT_EQ(scan.dropped_nonfinite, 3U);
+  EXPECT_EQ(scan.dropped_origin, 1U);
+}
+
+TEST(KittiBin, EmptyFileIsAnEmptyScan) {
+  const fs::path file = scratch_dir() / "empty.bin";
+  write_file(file, "");
+  EXPECT_TRUE(read_kitti_bin(file.string()).points.empty());
+}
+
+TEST(KittiBin, MissingFileIsAnInputError) {
+  const Error e = input_error_of([] { read_kitti_bin("/nonexistent/dir/0001.bin"); });
+  EXPECT_EQ(e.where().file, "/nonexistent/dir/0001.bin");
+}
+
+TEST(Pcd, RoundTripKeepsRingAndTime) {
+  const fs::path file = scratch_dir() / "scan.pcd";
+  const std::vector<Point> points = {make_point(1.5F, -2.25F, 0.125F, 12.F, 0, 0.F),
+                                     make_point(-80.F, 3.F, -1.75F, 255.F, 63, 0.0999F),
+                                     make_point(2.F, 2.F, 2.F, 0.F, -1, kNaN)};
+  write_pcd(file.string(), points);
+  const Scan scan = read_pcd(file.string());
+  EXPECT_TRUE(scan.has_ring);
+  EXPECT_TRUE(scan.has_time);
+  ASSERT_EQ(scan.points.size(), points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    EXPECT_EQ(scan.points[i].x, points[i].x);
+    EXPECT_EQ(scan.points[i].y, points[i].y);
+    EXPECT_EQ(scan.points[i].z, points[i].z);
+    EXPECT_EQ(scan.points[i].intensity, points[i].intensity);
+    EXPECT_EQ(scan.points[i].ring, points[i].ring);
+  }
+  EXPECT_EQ(scan.points[1].time, 0.0999F);
+  EXPECT_TRUE(std::isnan(scan.points[2].time));
+}
+
+TEST(Pcd, WriterDeclaresTheDocumentedFields) {
+  const fs::path file = scratch_dir() / "scan.pcd";
+  write_pcd(file.string(), {make_point(1, 2, 3, 4)});
+  std::ifstream in(file);
+  std::string header((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(header.find("FIELDS x y z intensity ring time\n"), std::string::npos) << header;
+  EXPECT_NE(header.find("DATA binary\n"), std::string::npos) << header;
+}
+
+TEST(Pcd, ReadsBinaryWithAnyIntRingAndDoubleTime) {
+  const fs::path file = scratch_dir() / "typed.pcd";
+  std::string data;
+  for (std::uint16_t i = 0; i < 3; ++i) {
+    data +=
+        floats({1.F + i, 2.F, 3.F, 0.5F}) + bytes_of<std::uint16_t>(i * 7U) + bytes_of(0.01 * i);
+  }
+  write_file(
+      file, pcd_header("x y z intensity ring t", "4 4 4 4 2 8", "F F F F U F", 3, "binary") + data);
+  const Scan scan = read_pcd(file.string());
+  ASSERT_EQ(scan.points.size(), 3U);
+  EXPECT_TRUE(scan.has_ring);
+  EXPECT_TRUE(scan.has_time);
+  EXPECT_EQ(scan.points[2].x, 3.F);
+  EXPECT_EQ(scan.points[2].ring, 14);
+  EXPECT_FLOAT_EQ(scan.points[2].time, 0.02F);
+  EXPECT_EQ(scan.points[1].intensity, 0.5F);
+}
+
+TEST(Pcd, ReadsAsciiAndDropsNanAndInf) {
+  const fs::path file = scratch_dir() / "ascii.pcd";
+  write_file(file,
+             pcd_header("x y z intensity ring time", "4 4 4 4 1 4", "F F F F I F", 5, "ascii") +
+                 "1 2 3 10 0 0.0\n"
+                 "nan 2 3 10 1 0.01\n"
+                 "4 inf 6 10 2 0.02\n"
+                 "0 0 0 0 3 0.03\n"
+                 "-7.5 8.25 -9 20 4 0.04\n");
+  const Scan scan = read_pcd(file.string());
+  ASSERT_EQ(scan.points.size(), 2U);
+  EXPECT_EQ(scan.points[1].x, -7.5F);
+  EXPECT_EQ(scan.points[1].y, 8.25F);
+  EXPECT_EQ(scan.points[1].intensity, 20.F);
+  EXPECT_EQ(scan.points[1].ring, 4);
+  EXPECT_FLOAT_EQ(scan.points[1].time, 0.04F);
+  EXPECT_EQ(scan.dropped_nonfinite, 2U);
+  EXPECT_EQ(scan.dropped_origin, 1U);
+}
+
+TEST(Pcd, ReadsBinaryCompressedWrittenByPcl) {
+  const fs::path file = scratch_dir() / "compressed.pcd";
+  pcl::PointCloud<pcl::PointXYZI> cloud;
+  for (int i = 0; i < 100; ++i) {
+    pcl::PointXYZI p;
+    p.x = 0.5F * i;
+    p.y = -1.F * i;
+    p.z = 0.25F;
+    p.intensity = static_cast<float>(i % 7);
+    cloud.push_back(p);
+  }
+  ASSERT_EQ(pcl::PCDWriter().writeBinaryCompressed(file.string(), cloud), 0);
+  const Scan scan = read_pcd(file.string());
+  ASSERT_EQ(scan.points.size(), 100U);
+  EXPECT_FALSE(scan.has_ring);
+  EXPECT_FALSE(scan.has_time);
+  EXPECT_EQ(scan.points[99].x, 49.5F);
+  EXPECT_EQ(scan.points[99].y, -99.F);
+  EXPECT_EQ(scan.points[99].intensity, 1.F);
+}
+
+TEST(Pcd, ToleratesTrailingBytesAndDropsTheOriginPoint) {
+  // The shape of the shared KITTI drive's files: a (0,0,0,0) last point and zero padding.
+  const fs::path file = scratch_dir() / "kitti_like.pcd";
+  const std::string data = floats({1, 2, 3, 0.5F, 4, 5, 6, 0.25F, 0, 0, 0, 0});
+  write_file(file, pcd_header("x y z intensity", "4 4 4 4", "F F F F", 3, "binary") + data +
+                       std::string(3907, '\0'));
+  const Scan scan = read_pcd(file.string());
+  EXPECT_EQ(scan.points.size(), 2U);
+  EXPECT_EQ(scan.dropped_origin, 1U);
+  EXPECT_EQ(scan.points[1].z, 6.F);
+}
+
+TEST(Pcd, HeaderPromisingMorePointsThanDataIsAnErrorAtTheEnd) {
+  const fs::path file = scratch_dir() / "short.pcd";
+  const std::string header = pcd_header("x y z intensity", "4 4 4 4", "F F F F", 10, "binary");
+  write_file(file, header + floats({1, 2, 3, 0, 4, 5, 6, 0, 7, 8, 9, 0}));
+  const Error e = input_error_of([&] { read_pcd(file.string()); });
+  EXPECT_EQ(e.where().offset, static_cast<std::int64_t>(header.size() + 48));
+  EXPECT_NE(e.message().find("10 points"), std::string::npos) << e.message();
+  EXPECT_NE(e.message().find("7 missing"), std::string::npos) << e.message();
+}
+
+TEST(Pcd, AsciiWithFewerLinesThanPointsNamesTheLine) {
+  const fs::path file = scratch_dir() / "short_ascii.pcd";
+  write_file(file, pcd_header("x y z", "4 4 4", "F F F", 3, "ascii") + "1 2 3\n4 5 6\n");
+  const Error e = input_error_of([&] { read_pcd(file.string()); });
+  EXPECT_EQ(e.where().line, 13);  // header is 10 lines, data 2, the missing point on line 13
+  EXPECT_NE(e.message().find("promises 3 points but the data has 2 lines"), std::string::npos)
+      << e.message();
+}
+
+TEST(Pcd, AbsurdPointCountsAreErrorsNotAllocations) {
+  const fs::path dir = scratch_dir();
+  write_file(dir / "huge.pcd",
+             pcd_header("x y z", "4 4 4", "F F F", 4000000000U, "binary") + floats({1, 2, 3}));
+  const Error huge = input_error_of([&] { read_pcd((dir / "huge.pcd").string()); });
+  EXPECT_NE(huge.message().find("4000000000 points"), std::string::npos) << huge.message();
+
+  write_file(dir / "overflow.pcd",
+             "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1000000000000\nHEIGHT "
+             "1\nPOINTS 1000000000000\nDATA binary\n");
+  const Error overflow = input_error_of([&] { read_pcd((dir / "overflow.pcd").string()); });
+  EXPECT_EQ(overflow.where().line, 5);
+
+  write_file(dir / "ascii_huge.pcd",
+             pcd_header("x y z", "4 4 4", "F F F", 4000000000U, "ascii") + "1 2 3\n");
+  const Error ascii = input_error_of([&] { read_pcd((dir / "ascii_huge.pcd").string()); });
+  EXPECT_NE(ascii.message().find("4000000000 ascii points"), std::string::npos) << ascii.message();
+}
+
+TEST(Pcd, CorruptCompressedSizesAreErrors) {
+  const fs::path file = scratch_dir() / "bad_compressed.pcd";
+  const std::string header = pcd_header("x y z", "4 4 4", "F F F", 2, "binary_compressed");
+  write_file(file, header + bytes_of<std::uint32_t>(1000) + bytes_of<std::uint32_t>(24) + "xx");
+  const Error cut = input_error_of([&] { read_pcd(file.string()); });
+  EXPECT_NE(cut.message().find("cut off"), std::string::npos) << cut.message();
+
+  write_file(file,
+             header + bytes_of<std::uint32_t>(2) + bytes_of<std::uint32_t>(4000000000U) + "xx");
+  const Error big = input_error_of([&] { read_pcd(file.string()); });
+  EXPECT_EQ(big.where().offset, static_cast<std::int64_t>(header.size() + 4));
+}
+
+TEST(Pcd, NotAPcdIsAnError) {
+  const fs::path file = scratch_dir() / "garbage.pcd";
+  write_file(file, std::string(5000, 'x'));
+  const Error e = input_error_of([&] { read_pcd(file.string()); });
+  EXPECT_NE(e.message().find("no DATA line"), std::string::npos) << e.message();
+}
+
+TEST(Pcd, MissingCoordinateOrWrongFieldTypeIsAnError) {
+  const fs::path dir = scratch_dir();
+  write_file(dir / "no_z.pcd", pcd_header("x y", "4 4", "F F", 1, "ascii") + "1 2\n");
+  const Error no_z = input_error_of([&] { read_pcd((dir / "no_z.pcd").string()); });
+  EXPECT_NE(no_z.message().find("'z'"), std::string::npos) << no_z.message();
+
+  write_file(dir / "float_ring.pcd",
+             pcd_header("x y z ring", "4 4 4 4", "F F F F", 1, "ascii") + "1 2 3 4.5\n");
+  const Error ring = input_error_of([&] { read_pcd((dir / "float_ring.pcd").string()); });
+  EXPECT_NE(ring.message().find("ring"), std::string::npos) << ring.message();
+}
+
+TEST(ReadScan, DispatchesOnExtension) {
+  const fs::path dir = scratch_dir();
+  write_kitti_bin((dir / "a.BIN").string(), {make_point(1, 2, 3, 4)});
+  write_pcd((dir / "b.pcd").string(), {make_point(5, 6, 7, 8, 2, 0.F)});
+  EXPECT_EQ(read_scan((dir / "a.BIN").string()).points.at(0).x, 1.F);
+  EXPECT_EQ(read_scan((dir / "b.pcd").string()).points.at(0).ring, 2);
+  write_file(dir / "c.txt", "1 2 3\n");
+  const Error e = input_error_of([&] { read_scan((dir / "c.txt").string()); });
+  EXPECT_NE(e.message().find(".txt"), std::string::npos) << e.message();
+}
+
+}  // namespace
+}  // namespace lidar_slam
