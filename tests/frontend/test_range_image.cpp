@@ -1,0 +1,157 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "frontend/synthetic_scene.h"
+#include "lidar_slam/frontend/elevation_table.h"
+#include "lidar_slam/frontend/range_image.h"
+
+namespace lidar_slam {
+namespace {
+
+TEST(AzimuthColumn, ForwardInTheCentreGrowingCounterClockwise) {
+  EXPECT_EQ(azimuth_column(1.F, 0.F, 1800), 900);   // +x forward
+  EXPECT_EQ(azimuth_column(0.F, 1.F, 1800), 1350);  // +y left
+  EXPECT_EQ(azimuth_column(0.F, -1.F, 1800), 450);  // right
+  EXPECT_EQ(azimuth_column(-1.F, 0.F, 1800), 0);    // behind, both sides of the seam
+  EXPECT_EQ(azimuth_column(-1.F, -1e-4F, 1800), 0);
+  EXPECT_EQ(azimuth_column(-1.F, 1e-4F, 1800), 0);
+  // One column is 0.2 deg; 0.09 deg rounds to the centre, 0.11 deg to the next column.
+  EXPECT_EQ(azimuth_column(std::cos(0.09F * 0.0174533F), std::sin(0.09F * 0.0174533F), 1800), 900);
+  EXPECT_EQ(azimuth_column(std::cos(0.11F * 0.0174533F), std::sin(0.11F * 0.0174533F), 1800), 901);
+}
+
+TEST(ElevationTable, LinearModelAndNearestRow) {
+  SensorOptions sensor;  // VLP-16: -15 .. +15 in 2 deg steps
+  const auto table = elevation_table(sensor);
+  ASSERT_EQ(table.size(), 16U);
+  EXPECT_DOUBLE_EQ(table.front(), -15.0);
+  EXPECT_DOUBLE_EQ(table.back(), 15.0);
+  EXPECT_EQ(nearest_row(table, -15.0), 0);
+  EXPECT_EQ(nearest_row(table, -14.1), 0);
+  EXPECT_EQ(nearest_row(table, -13.9), 1);
+  EXPECT_EQ(nearest_row(table, 0.9), 8);
+  EXPECT_EQ(nearest_row(table, 15.9), 15);
+  EXPECT_EQ(nearest_row(table, -16.1), -1);  // more than half a spacing below the lowest beam
+  EXPECT_EQ(nearest_row(table, 16.1), -1);
+}
+
+TEST(ElevationTable, ExplicitTableWins) {
+  SensorOptions sensor;
+  sensor.rows = 3;
+  sensor.elevation_table_deg = {-10.0, -2.0, 0.0};
+  const auto table = elevation_table(sensor);
+  EXPECT_EQ(table, sensor.elevation_table_deg);
+  EXPECT_EQ(nearest_row(table, -6.1), 0);  // spacing 8 deg below row 1, 2 deg above
+  EXPECT_EQ(nearest_row(table, -5.9), 1);
+  EXPECT_EQ(nearest_row(table, -1.1), 1);
+  EXPECT_EQ(nearest_row(table, -0.9), 2);
+}
+
+/// Points laid out like KITTI's files: laser by laser from the top beam down, each laser a
+/// counter-clockwise turn starting just after the forward direction.
+std::vector<Point> laser_by_laser(int rows, int per_row, bool top_down) {
+  std::vector<Point> points;
+  for (int k = 0; k < rows; ++k) {
+    const int row = top_down ? rows - 1 - k : k;
+    const double elevation = (-20.0 + row) * 0.0174533;
+    for (int i = 0; i < per_row; ++i) {
+      const double yaw = 0.001 + 2.0 * 3.14159265 * i / per_row;
+      points.push_back({static_cast<float>(10 * std::cos(elevation) * std::cos(yaw)),
+                        static_cast<float>(10 * std::cos(elevation) * std::sin(yaw)),
+                        static_cast<float>(10 * std::sin(elevation))});
+    }
+  }
+  return points;
+}
+
+std::vector<float> yaws(const std::vector<Point>& points) {
+  std::vector<float> out;
+  for (const Point& p : points) out.push_back(std::atan2(p.y, p.x));
+  return out;
+}
+
+TEST(RowsFromScanOrder, OneRowPerLaserSweepEitherOrder) {
+  for (bool top_down : {true, false}) {
+    const auto points = laser_by_laser(8, 100, top_down);
+    const auto rows = rows_from_scan_order(points, yaws(points), 8);
+    ASSERT_EQ(rows.size(), points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const int k = static_cast<int>(i / 100);
+      EXPECT_EQ(rows[i], top_down ? 7 - k : k) << i;
+    }
+  }
+}
+
+TEST(RowsFromScanOrder, RejectsCloudsNotStoredLaserByLaser) {
+  const auto points = laser_by_laser(8, 100, true);
+  EXPECT_TRUE(rows_from_scan_order(points, yaws(points), 16).empty());  // 8 sweeps, not 16
+  // Firing order (all lasers at one azimuth, then the next azimuth) has a single sweep.
+  std::vector<Point> firing;
+  for (int i = 0; i < 100; ++i) {
+    for (int k = 0; k < 8; ++k) firing.push_back(points[static_cast<std::size_t>(k * 100 + i)]);
+  }
+  EXPECT_TRUE(rows_from_scan_order(firing, yaws(firing), 8).empty());
+}
+
+TEST(ProjectScan, RingRowsAzimuthColumnsRangeLimitsAndMount) {
+  SensorOptions sensor;
+  sensor.min_range = 1.0;
+  sensor.max_range = 50.0;
+  sensor.mount.z = 2.0;
+  sensor.mount.yaw_deg = 90.0;
+  Scan scan;
+  scan.has_ring = true;
+  scan.points = {{10.F, 0.F, 0.F, 0.F, 0.05F, 3},  // forward, ring 3
+                 {0.5F, 0.F, 0.F, 0.F, 0.F, 3},    // too close
+                 {0.F, 60.F, 0.F, 0.F, 0.F, 4},    // too far
+                 {0.F, 5.F, 0.F, 0.F, 0.F, 40},    // ring beyond the rows
+                 {0.F, 5.F, 0.F, 0.F, 0.F, 7}};    // left, ring 7
+  const RangeImage image = project_scan(scan, sensor);
+  EXPECT_STREQ(image.row_source, "ring");
+  ASSERT_EQ(image.rows, 16);
+  ASSERT_EQ(image.cols, 1800);
+  int filled = 0;
+  for (std::size_t c = 0; c < image.range.size(); ++c) filled += image.valid(static_cast<int>(c));
+  EXPECT_EQ(filled, 2);
+  const int forward = image.index(3, 900);
+  ASSERT_TRUE(image.valid(forward));
+  EXPECT_FLOAT_EQ(image.range[static_cast<std::size_t>(forward)], 10.F);
+  EXPECT_EQ(image.source_index[static_cast<std::size_t>(forward)], 0);
+  EXPECT_FLOAT_EQ(image.time[static_cast<std::size_t>(forward)], 0.05F);
+  // The sensor looks left on the vehicle: its forward point is at vehicle +y, 2 m up.
+  const Eigen::Vector3f p = image.point[static_cast<std::size_t>(forward)];
+  EXPECT_NEAR(p.x(), 0.F, 1e-5F);
+  EXPECT_NEAR(p.y(), 10.F, 1e-5F);
+  EXPECT_NEAR(p.z(), 2.F, 1e-5F);
+  EXPECT_TRUE(image.valid(image.index(7, 1350)));
+}
+
+TEST(ProjectScan, LaterReturnWinsASharedCell) {
+  SensorOptions sensor;
+  Scan scan;
+  scan.has_ring = true;
+  scan.points = {{10.F, 0.F, 0.F, 0.F, 0.F, 2}, {12.F, 0.F, 0.F, 0.F, 0.F, 2}};
+  const RangeImage image = project_scan(scan, sensor);
+  EXPECT_FLOAT_EQ(image.range[static_cast<std::size_t>(image.index(2, 900))], 12.F);
+  EXPECT_EQ(image.source_index[static_cast<std::size_t>(image.index(2, 900))], 1);
+}
+
+TEST(ProjectScan, RowsFromElevationWithoutRing) {
+  const SensorOptions sensor = test::vlp16_on_mast();
+  test::Scene scene;
+  const test::SyntheticScan s = test::simulate(sensor, scene, /*with_ring=*/false);
+  const RangeImage image = project_scan(s.scan, sensor);
+  EXPECT_STREQ(image.row_source, "elevation");
+  // Every simulated ray lands back in the cell it was cast from.
+  for (std::size_t i = 0; i < s.scan.points.size(); ++i) {
+    const Point& p = s.scan.points[i];
+    const double elevation = std::atan2(p.z, std::hypot(p.x, p.y)) * 57.29577951;
+    const int row = static_cast<int>(std::lround((elevation + 15.0) / 2.0));
+    const int cell = image.index(row, azimuth_column(p.x, p.y, image.cols));
+    EXPECT_EQ(image.source_index[static_cast<std::size_t>(cell)], static_cast<int>(i));
+  }
+}
+
+}  // namespace
+}  // namespace lidar_slam
