@@ -10,6 +10,7 @@ namespace lidar_slam {
 struct OdometryOptions {
   int max_iterations = 25;            ///< per step
   int reassociate_every = 5;          ///< iterations between correspondence searches
+  int min_residuals = 10;             ///< a step with fewer keeps its prior (LeGO: 10)
   double nearest_sq_dist = 25.0;      ///< m^2, k-d tree gate
   double degeneracy_eigenvalue = 10.0;  ///< directions weaker than this are not moved along
   bool deskew = false;                ///< constant-velocity de-skew (off for KITTI, pre-deskewed)
@@ -22,6 +23,7 @@ void visit(V& v, OdometryOptions& o) {
   v.field("max_iterations", o.max_iterations, "iterations per step", 1.0, 1000.0);
   v.field("reassociate_every", o.reassociate_every, "iterations between re-association", 1.0,
           1000.0);
+  v.field("min_residuals", o.min_residuals, "fewer residuals keep the motion prior", 1.0, 1e6);
   v.field("nearest_sq_dist", o.nearest_sq_dist, "m^2, correspondence gate", 0.0, 1e6);
   v.field("degeneracy_eigenvalue", o.degeneracy_eigenvalue, "weak-direction threshold", 0.0, 1e9);
   v.field("deskew", o.deskew, "constant-velocity de-skew");
@@ -38,6 +40,7 @@ struct MappingOptions {
   double corner_leaf = 0.2;          ///< metres
   double surf_leaf = 0.4;            ///< metres
   int max_iterations = 10;
+  int reassociate_every = 2;         ///< LM iterations between map correspondence searches
   int min_residuals = 50;
   double degeneracy_eigenvalue = 100.0;
 };
@@ -52,6 +55,8 @@ void visit(V& v, MappingOptions& o) {
   v.field("corner_leaf", o.corner_leaf, "metres", 0.0, 10.0);
   v.field("surf_leaf", o.surf_leaf, "metres", 0.0, 10.0);
   v.field("max_iterations", o.max_iterations, "scan-to-map iterations", 1.0, 1000.0);
+  v.field("reassociate_every", o.reassociate_every, "iterations between re-association", 1.0,
+          1000.0);
   v.field("min_residuals", o.min_residuals, "fewer residuals skip the update", 0.0, 1e6);
   v.field("degeneracy_eigenvalue", o.degeneracy_eigenvalue, "weak-direction threshold", 0.0, 1e9);
 }

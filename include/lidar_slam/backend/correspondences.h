@@ -1,0 +1,58 @@
+#pragma once
+// Point-to-line and point-to-plane correspondences, the residuals of odometry and mapping.
+#include <Eigen/Core>
+#include <vector>
+
+#include "lidar_slam/backend/feature_index.h"
+#include "lidar_slam/backend/pose6.h"
+#include "lidar_slam/frontend/features.h"
+
+namespace lidar_slam {
+
+/// `point` (source frame) should lie on the line through `on_line` along unit `direction`.
+struct LineMatch {
+  Eigen::Vector3d point;
+  Eigen::Vector3d on_line;
+  Eigen::Vector3d direction;
+};
+
+/// `point` (source frame) should satisfy normal . q + offset = 0 with unit `normal`.
+struct PlaneMatch {
+  Eigen::Vector3d point;
+  Eigen::Vector3d normal;
+  double offset = 0.0;
+};
+
+struct ScanMatchOptions {
+  double max_sq_dist = 25.0;  ///< m^2, LOAM's nearestFeatureSearchSqDist
+  int ring_window = 2;        ///< second (third) point within +-this many rings
+  int candidates = 10;        ///< k of the k-NN search the ring rules pick from
+};
+
+/// LOAM scan-to-scan edges: a = nearest previous edge point, b = nearest one on a different
+/// ring within the window. `guess` maps the current scan into the previous one.
+std::vector<LineMatch> match_edges_scan(const FeatureCloud& edges, const Pose6& guess,
+                                        const FeatureIndex& last_edges,
+                                        const ScanMatchOptions& options);
+/// LOAM scan-to-scan planes: a = nearest previous surface point, b = nearest on the same ring,
+/// c = nearest on a different ring within the window.
+std::vector<PlaneMatch> match_planes_scan(const FeatureCloud& flats, const Pose6& guess,
+                                          const FeatureIndex& last_surfaces,
+                                          const ScanMatchOptions& options);
+
+struct MapMatchOptions {
+  double max_sq_dist = 1.0;      ///< m^2, the 5th neighbour must be closer than this
+  double line_ratio = 3.0;       ///< largest covariance eigenvalue over the second
+  double plane_tolerance = 0.2;  ///< metres, every neighbour must be this close to the plane
+};
+
+/// LOAM scan-to-map edges: 5-NN in the map, accepted when they form a line.
+std::vector<LineMatch> match_edges_map(const std::vector<Eigen::Vector3f>& points,
+                                       const Pose6& pose, const FeatureIndex& map,
+                                       const MapMatchOptions& options);
+/// LOAM scan-to-map planes: 5-NN in the map, accepted when they fit a plane.
+std::vector<PlaneMatch> match_planes_map(const std::vector<Eigen::Vector3f>& points,
+                                         const Pose6& pose, const FeatureIndex& map,
+                                         const MapMatchOptions& options);
+
+}  // namespace lidar_slam

@@ -1,0 +1,46 @@
+#pragma once
+// The back end of one run: odometry for every frame, scan-to-map refinement every N frames,
+// and the odometry between map updates composed with the latest map correction, so every
+// frame gets a pose T_world_vehicle (first frame = world origin).
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "lidar_slam/backend/local_map.h"
+#include "lidar_slam/backend/scan_to_map.h"
+#include "lidar_slam/backend/two_step_odometry.h"
+#include "lidar_slam/config/config.h"
+
+namespace lidar_slam {
+
+struct FrameEstimate {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  OdometryResult odometry;
+  ScanToMapResult mapping;
+  bool mapped = false;      ///< scan-to-map ran this frame
+  bool degenerate = false;  ///< weak directions were projected out
+  bool skipped = false;     ///< a registration kept its prior (too few features, bad solve)
+  double odometry_ms = 0.0;
+  double mapping_ms = 0.0;
+};
+
+class SlamPipeline {
+ public:
+  explicit SlamPipeline(const Config& config);
+
+  FrameEstimate process(const Features& features);
+
+  const LocalMap& map() const { return map_; }
+  std::size_t frames() const { return frames_; }
+
+ private:
+  Config config_;
+  TwoStepOdometry odometry_;
+  LocalMap map_;
+  std::size_t frames_ = 0;
+  Eigen::Isometry3d last_motion_ = Eigen::Isometry3d::Identity();  ///< constant velocity
+  Eigen::Isometry3d odom_pose_ = Eigen::Isometry3d::Identity();    ///< odometry only
+  Eigen::Isometry3d correction_ = Eigen::Isometry3d::Identity();   ///< map * odom^-1
+  Eigen::Isometry3d last_pose_ = Eigen::Isometry3d::Identity();
+};
+
+}  // namespace lidar_slam

@@ -1,0 +1,26 @@
+#pragma once
+// Scan-to-map 6-DoF refinement of a predicted pose (reference section 6).
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "lidar_slam/backend/local_map.h"
+#include "lidar_slam/config/backend_options.h"
+
+namespace lidar_slam {
+
+struct ScanToMapResult {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< T_world_vehicle
+  int edge_residuals = 0;
+  int plane_residuals = 0;
+  int weak_directions = 0;
+  bool updated = false;  ///< false: too few residuals or a bad solve, the prediction was kept
+};
+
+/// Clouds in the vehicle frame; the map must have been updated.
+ScanToMapResult refine_against_map(const Eigen::Isometry3d& predicted,
+                                   const std::vector<Eigen::Vector3f>& edges,
+                                   const std::vector<Eigen::Vector3f>& surfaces,
+                                   const LocalMap& map, const MappingOptions& mapping,
+                                   const OdometryOptions& odometry);
+
+}  // namespace lidar_slam

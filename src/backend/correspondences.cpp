@@ -1,0 +1,145 @@
+#include "lidar_slam/backend/correspondences.h"
+
+#include <Eigen/Eigenvalues>
+#include <cstdlib>
+
+namespace lidar_slam {
+namespace {
+
+constexpr int kMapNeighbours = 5;
+
+Eigen::Vector3f transformed(const Pose6& pose, const Eigen::Vector3f& p) {
+  const double in[3] = {p.x(), p.y(), p.z()};
+  double out[3];
+  transform_point(pose.data(), in, out);
+  return {static_cast<float>(out[0]), static_cast<float>(out[1]), static_cast<float>(out[2])};
+}
+
+struct Neighbourhood {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  Eigen::Vector3d eigenvalues;   // ascending
+  Eigen::Matrix3d eigenvectors;  // columns, matching eigenvalues
+};
+
+Neighbourhood analyse(const FeatureIndex& map, const std::vector<int>& indices) {
+  Neighbourhood n;
+  for (int i : indices) n.centroid += map.point(i).cast<double>();
+  n.centroid /= static_cast<double>(indices.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (int i : indices) {
+    const Eigen::Vector3d d = map.point(i).cast<double>() - n.centroid;
+    covariance += d * d.transpose();
+  }
+  covariance /= static_cast<double>(indices.size());
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  n.eigenvalues = solver.eigenvalues();
+  n.eigenvectors = solver.eigenvectors();
+  return n;
+}
+
+}  // namespace
+
+std::vector<LineMatch> match_edges_scan(const FeatureCloud& edges, const Pose6& guess,
+                                        const FeatureIndex& last_edges,
+                                        const ScanMatchOptions& options) {
+  std::vector<LineMatch> matches;
+  std::vector<int> idx;
+  std::vector<float> sq;
+  for (const FeaturePoint& f : edges) {
+    last_edges.nearest(transformed(guess, f.p), options.candidates, idx, sq);
+    if (idx.empty() || sq[0] >= options.max_sq_dist) continue;
+    const int a = idx[0];
+    const int ring = last_edges.row(a);
+    int b = -1;
+    for (std::size_t k = 1; k < idx.size() && sq[k] < options.max_sq_dist; ++k) {
+      const int dr = std::abs(last_edges.row(idx[k]) - ring);
+      if (dr > 0 && dr <= options.ring_window) {
+        b = idx[k];
+        break;
+      }
+    }
+    if (b < 0) continue;
+    const Eigen::Vector3d pa = last_edges.point(a).cast<double>();
+    const Eigen::Vector3d ab = last_edges.point(b).cast<double>() - pa;
+    if (ab.norm() < 1e-6) continue;
+    matches.push_back({f.p.cast<double>(), pa, ab.normalized()});
+  }
+  return matches;
+}
+
+std::vector<PlaneMatch> match_planes_scan(const FeatureCloud& flats, const Pose6& guess,
+                                          const FeatureIndex& last_surfaces,
+                                          const ScanMatchOptions& options) {
+  std::vector<PlaneMatch> matches;
+  std::vector<int> idx;
+  std::vector<float> sq;
+  for (const FeaturePoint& f : flats) {
+    last_surfaces.nearest(transformed(guess, f.p), options.candidates, idx, sq);
+    if (idx.empty() || sq[0] >= options.max_sq_dist) continue;
+    const int a = idx[0];
+    const int ring = last_surfaces.row(a);
+    int b = -1;
+    int c = -1;
+    for (std::size_t k = 1; k < idx.size() && sq[k] < options.max_sq_dist; ++k) {
+      const int dr = std::abs(last_surfaces.row(idx[k]) - ring);
+      if (dr == 0 && b < 0) b = idx[k];
+      if (dr > 0 && dr <= options.ring_window && c < 0) c = idx[k];
+    }
+    if (b < 0 || c < 0) continue;
+    const Eigen::Vector3d pa = last_surfaces.point(a).cast<double>();
+    const Eigen::Vector3d n = (last_surfaces.point(b).cast<double>() - pa)
+                                  .cross(last_surfaces.point(c).cast<double>() - pa);
+    if (n.norm() < 1e-9) continue;  // collinear: no plane
+    const Eigen::Vector3d normal = n.normalized();
+    matches.push_back({f.p.cast<double>(), normal, -normal.dot(pa)});
+  }
+  return matches;
+}
+
+std::vector<LineMatch> match_edges_map(const std::vector<Eigen::Vector3f>& points,
+                                       const Pose6& pose, const FeatureIndex& map,
+                                       const MapMatchOptions& options) {
+  std::vector<LineMatch> matches;
+  std::vector<int> idx;
+  std::vector<float> sq;
+  for (const Eigen::Vector3f& p : points) {
+    map.nearest(transformed(pose, p), kMapNeighbours, idx, sq);
+    if (static_cast<int>(idx.size()) < kMapNeighbours || sq.back() >= options.max_sq_dist) {
+      continue;
+    }
+    const Neighbourhood n = analyse(map, idx);
+    if (n.eigenvalues[2] <= options.line_ratio * n.eigenvalues[1]) continue;  // not a line
+    matches.push_back({p.cast<double>(), n.centroid, n.eigenvectors.col(2)});
+  }
+  return matches;
+}
+
+std::vector<PlaneMatch> match_planes_map(const std::vector<Eigen::Vector3f>& points,
+                                         const Pose6& pose, const FeatureIndex& map,
+                                         const MapMatchOptions& options) {
+  std::vector<PlaneMatch> matches;
+  std::vector<int> idx;
+  std::vector<float> sq;
+  for (const Eigen::Vector3f& p : points) {
+    map.nearest(transformed(pose, p), kMapNeighbours, idx, sq);
+    if (static_cast<int>(idx.size()) < kMapNeighbours || sq.back() >= options.max_sq_dist) {
+      continue;
+    }
+    // A PCA fit rather than LOAM's n.x = -1 least squares, which breaks down for planes that
+    // pass near the map origin.
+    const Neighbourhood n = analyse(map, idx);
+    const Eigen::Vector3d normal = n.eigenvectors.col(0);
+    const double offset = -normal.dot(n.centroid);
+    bool planar = true;
+    for (int i : idx) {
+      if (std::abs(normal.dot(map.point(i).cast<double>()) + offset) > options.plane_tolerance) {
+        planar = false;
+        break;
+      }
+    }
+    if (planar) matches.push_back({p.cast<double>(), normal, offset});
+  }
+  return matches;
+}
+
+}  // namespace lidar_slam

@@ -1,0 +1,80 @@
+#include "lidar_slam/backend/pipeline.h"
+
+#include <chrono>
+
+#include "lidar_slam/backend/deskew.h"
+#include "lidar_slam/backend/voxel_filter.h"
+
+namespace lidar_slam {
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+}  // namespace
+
+SlamPipeline::SlamPipeline(const Config& config)
+    : config_(config), odometry_(config.odometry), map_(config.mapping) {}
+
+FrameEstimate SlamPipeline::process(const Features& input) {
+  FrameEstimate estimate;
+  const Features* features = &input;
+  Features deskewed;
+  if (config_.odometry.deskew && frames_ > 0) {
+    deskewed = input;
+    deskew(deskewed, last_motion_, true);
+    features = &deskewed;
+  }
+
+  auto start = std::chrono::steady_clock::now();
+  estimate.odometry = odometry_.register_scan(*features, last_motion_);
+  estimate.odometry_ms = ms_since(start);
+  last_motion_ = estimate.odometry.motion;
+  odom_pose_ = odom_pose_ * last_motion_;
+  estimate.degenerate = estimate.odometry.degenerate();
+  estimate.skipped = estimate.odometry.kept_prior || estimate.odometry.fell_back;
+
+  // Between map updates the odometry carries the latest map correction forward.
+  estimate.pose = correction_ * odom_pose_;
+  start = std::chrono::steady_clock::now();
+  if (config_.mapping.enabled) {
+    std::vector<Eigen::Vector3f> surfaces = positions(features->less_flat);
+    const std::vector<Eigen::Vector3f> outliers = positions(features->outliers);
+    surfaces.insert(surfaces.end(), outliers.begin(), outliers.end());
+    const std::vector<Eigen::Vector3f> edges =
+        voxel_filter(positions(features->less_sharp), config_.mapping.corner_leaf);
+    surfaces = voxel_filter(surfaces, config_.mapping.surf_leaf);
+
+    if (map_.keyframe_count() > 0 &&
+        frames_ % static_cast<std::size_t>(config_.mapping.every_n_frames) == 0) {
+      map_.update(estimate.pose.translation());
+      estimate.mapping = refine_against_map(estimate.pose, edges, surfaces, map_, config_.mapping,
+                                            config_.odometry);
+      estimate.mapped = true;
+      if (estimate.mapping.updated) {
+        estimate.pose = estimate.mapping.pose;
+        correction_ = estimate.pose * odom_pose_.inverse();
+      } else {
+        estimate.skipped = true;
+      }
+      estimate.degenerate = estimate.degenerate || estimate.mapping.weak_directions > 0;
+    }
+    if (map_.wants_keyframe(estimate.pose)) map_.add_keyframe(estimate.pose, edges, surfaces);
+  }
+  estimate.mapping_ms = ms_since(start);
+
+  if (!is_finite(estimate.pose)) {  // never expected; a NaN must not reach the trajectory
+    estimate.pose = last_pose_;
+    estimate.skipped = true;
+    correction_ = Eigen::Isometry3d::Identity();
+    odom_pose_ = last_pose_;
+    last_motion_ = Eigen::Isometry3d::Identity();
+  }
+  last_pose_ = estimate.pose;
+  ++frames_;
+  return estimate;
+}
+
+}  // namespace lidar_slam

@@ -1,0 +1,115 @@
+#include "lidar_slam/backend/pose_solver.h"
+
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <memory>
+
+#include "cost_functors.h"
+#include "lidar_slam/backend/degeneracy.h"
+#include "lidar_slam/common/error.h"
+
+namespace lidar_slam {
+namespace {
+
+std::unique_ptr<ceres::LossFunction> make_loss(const std::string& name, double scale) {
+  if (name == "none" || scale <= 0.0) return nullptr;
+  if (name == "huber") return std::make_unique<ceres::HuberLoss>(scale);
+  if (name == "cauchy") return std::make_unique<ceres::CauchyLoss>(scale);
+  throw Error(ErrorKind::kInput, "unknown robust loss '" + name + "' (none | huber | cauchy)");
+}
+
+/// J^T J over the free parameters, from Ceres' Jacobian at the current parameter values.
+Eigen::MatrixXd normal_matrix(ceres::Problem& problem, const std::vector<int>& free) {
+  ceres::CRSMatrix jacobian;
+  problem.Evaluate(ceres::Problem::EvaluateOptions(), nullptr, nullptr, nullptr, &jacobian);
+  const int n = static_cast<int>(free.size());
+  // With a SubsetManifold the Jacobian has the tangent-space columns (free parameters in
+  // order); without one it has all six.
+  std::vector<int> column_of(static_cast<std::size_t>(jacobian.num_cols), -1);
+  for (int c = 0; c < jacobian.num_cols; ++c) {
+    if (jacobian.num_cols == n) {
+      column_of[static_cast<std::size_t>(c)] = c;
+    } else {
+      const auto it = std::find(free.begin(), free.end(), c);
+      if (it != free.end())
+        column_of[static_cast<std::size_t>(c)] = static_cast<int>(it - free.begin());
+    }
+  }
+  Eigen::MatrixXd jtj = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd row(n);
+  for (int r = 0; r < jacobian.num_rows; ++r) {
+    row.setZero();
+    for (int k = jacobian.rows[static_cast<std::size_t>(r)];
+         k < jacobian.rows[static_cast<std::size_t>(r) + 1]; ++k) {
+      const int c = column_of[static_cast<std::size_t>(jacobian.cols[static_cast<std::size_t>(k)])];
+      if (c >= 0) row[c] = jacobian.values[static_cast<std::size_t>(k)];
+    }
+    jtj.noalias() += row * row.transpose();
+  }
+  return jtj;
+}
+
+}  // namespace
+
+PoseSolveResult solve_pose(const Pose6& start, const std::vector<LineMatch>& lines,
+                           const std::vector<PlaneMatch>& planes, const PoseSolveOptions& options) {
+  PoseSolveResult result;
+  result.pose = start;
+  if (lines.empty() && planes.empty()) return result;
+
+  Pose6 x = start;
+  std::unique_ptr<ceres::LossFunction> loss =
+      make_loss(options.robust_loss, options.robust_loss_scale);
+  ceres::Problem::Options problem_options;
+  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(problem_options);
+  problem.AddParameterBlock(x.data(), 6);
+  for (const LineMatch& m : lines) {
+    problem.AddResidualBlock(PointToLineCost::create(m), loss.get(), x.data());
+  }
+  for (const PlaneMatch& m : planes) {
+    problem.AddResidualBlock(PointToPlaneCost::create(m), loss.get(), x.data());
+  }
+  std::vector<int> fixed;
+  for (int i = 0; i < 6; ++i) {
+    if (std::find(options.free_parameters.begin(), options.free_parameters.end(), i) ==
+        options.free_parameters.end()) {
+      fixed.push_back(i);
+    }
+  }
+  if (!fixed.empty()) problem.SetManifold(x.data(), new ceres::SubsetManifold(6, fixed));
+
+  ceres::Solver::Options solver_options;
+  solver_options.linear_solver_type = ceres::DENSE_QR;
+  solver_options.max_num_iterations = options.max_iterations;
+  solver_options.num_threads = 1;  // determinism
+  solver_options.logging_type = ceres::SILENT;
+  solver_options.minimizer_progress_to_stdout = false;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver_options, &problem, &summary);
+  if (!x.allFinite()) {
+    result.finite = false;
+    return result;
+  }
+
+  const DegeneracyCheck check = check_degeneracy(normal_matrix(problem, options.free_parameters),
+                                                 options.degeneracy_eigenvalue);
+  result.weak_directions = check.weak_directions;
+  const auto n = static_cast<Eigen::Index>(options.free_parameters.size());
+  Eigen::VectorXd delta(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const int p = options.free_parameters[static_cast<std::size_t>(i)];
+    delta[i] = x[p] - start[p];
+  }
+  delta = check.projection * delta;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const int p = options.free_parameters[static_cast<std::size_t>(i)];
+    result.pose[p] = start[p] + delta[i];
+  }
+  result.finite = result.pose.allFinite();
+  if (!result.finite) result.pose = start;
+  return result;
+}
+
+}  // namespace lidar_slam
