@@ -18,9 +18,11 @@ namespace {
 constexpr std::uint64_t kMaxHeaderBytes = 1 << 20;
 
 struct HeaderFields {
+  std::vector<std::string> names;
   std::vector<std::uint64_t> sizes;
+  std::vector<char> types;
   std::vector<std::uint64_t> counts;
-  std::size_t field_count = 0;
+  std::int64_t types_line = 0;
   std::uint64_t width = 0;
   std::uint64_t height = 1;
   bool has_points = false;
@@ -66,18 +68,30 @@ std::uint64_t parse_single(std::istringstream& words, const LineCursor& at, cons
   return parse_count(token, at, key, max_value);
 }
 
+std::vector<char> parse_types(std::istringstream& words, const LineCursor& at) {
+  std::vector<char> types;
+  for (std::string token; words >> token;) {
+    if (token != "I" && token != "U" && token != "F") {
+      throw_input_error(at.path, at.line, "TYPE '" + token + "' is not I, U or F");
+    }
+    types.push_back(token[0]);
+  }
+  return types;
+}
+
+void check_list_length(std::size_t length, const char* key, const HeaderFields& h,
+                       const LineCursor& at) {
+  if (length == h.names.size()) return;
+  throw_input_error(at.path, at.line,
+                    std::string(key) + " lists " + std::to_string(length) + " values for " +
+                        std::to_string(h.names.size()) + " FIELDS");
+}
+
 void check_sizes(const HeaderFields& h, const LineCursor& at) {
-  if (h.field_count == 0) throw_input_error(at.path, at.line, "the header has no FIELDS line");
-  if (h.sizes.size() != h.field_count) {
-    throw_input_error(at.path, at.line,
-                      "SIZE lists " + std::to_string(h.sizes.size()) + " values for " +
-                          std::to_string(h.field_count) + " FIELDS");
-  }
-  if (!h.counts.empty() && h.counts.size() != h.field_count) {
-    throw_input_error(at.path, at.line,
-                      "COUNT lists " + std::to_string(h.counts.size()) + " values for " +
-                          std::to_string(h.field_count) + " FIELDS");
-  }
+  if (h.names.empty()) throw_input_error(at.path, at.line, "the header has no FIELDS line");
+  check_list_length(h.sizes.size(), "SIZE", h, at);
+  check_list_length(h.types.size(), "TYPE", h, at);
+  if (!h.counts.empty()) check_list_length(h.counts.size(), "COUNT", h, at);
   for (const std::uint64_t size : h.sizes) {
     if (size != 1 && size != 2 && size != 4 && size != 8) {
       throw_input_error(at.path, at.line, "SIZE " + std::to_string(size) + " is not 1, 2, 4 or 8");
@@ -85,11 +99,39 @@ void check_sizes(const HeaderFields& h, const LineCursor& at) {
   }
 }
 
-// Fills layout.point_step from SIZE and COUNT (COUNT defaults to 1).
-void fill_point_size(const HeaderFields& h, PcdLayout& layout) {
-  for (std::size_t i = 0; i < h.field_count; ++i) {
-    const std::uint64_t count = h.counts.empty() ? 1 : h.counts[i];
-    layout.point_step += h.sizes[i] * count;
+std::uint8_t pcl_datatype(char type, std::uint64_t size) {
+  using F = pcl::PCLPointField;
+  switch (type) {
+    case 'I':
+      return size == 1 ? F::INT8 : size == 2 ? F::INT16 : size == 4 ? F::INT32 : F::INT64;
+    case 'U':
+      return size == 1 ? F::UINT8 : size == 2 ? F::UINT16 : size == 4 ? F::UINT32 : F::UINT64;
+    default:
+      return size == 4 ? F::FLOAT32 : size == 8 ? F::FLOAT64 : 0;
+  }
+}
+
+// Fills layout.fields and layout.point_step: fields are packed in header order without
+// padding, as PCL lays them out too.
+void fill_fields(const HeaderFields& h, const LineCursor& at, PcdLayout& layout) {
+  for (std::size_t i = 0; i < h.names.size(); ++i) {
+    pcl::PCLPointField field;
+    field.name = h.names[i];
+    field.offset = static_cast<std::uint32_t>(layout.point_step);
+    field.datatype = pcl_datatype(h.types[i], h.sizes[i]);
+    field.count = static_cast<std::uint32_t>(h.counts.empty() ? 1 : h.counts[i]);
+    if (field.datatype == 0) {
+      throw_input_error(at.path, h.types_line,
+                        "field '" + field.name + "': TYPE F needs SIZE 4 or 8, not " +
+                            std::to_string(h.sizes[i]));
+    }
+    layout.point_step += h.sizes[i] * field.count;
+    layout.values += field.count;
+    layout.fields.push_back(field);
+  }
+  if (layout.point_step > std::numeric_limits<std::uint32_t>::max()) {
+    throw_input_error(at.path, at.line,
+                      "points of " + std::to_string(layout.point_step) + " bytes are too large");
   }
 }
 
@@ -98,9 +140,12 @@ void parse_header_line(const std::string& key, std::istringstream& words, const 
   // Bounds keep every product below 2^64: PCL stores WIDTH/HEIGHT/POINTS as 32-bit values.
   constexpr std::uint64_t k32 = std::numeric_limits<std::uint32_t>::max();
   if (key == "FIELDS") {
-    for (std::string name; words >> name;) ++h.field_count;
+    for (std::string name; words >> name;) h.names.push_back(name);
   } else if (key == "SIZE") {
     h.sizes = parse_counts(words, at, "SIZE", 8);
+  } else if (key == "TYPE") {
+    h.types = parse_types(words, at);
+    h.types_line = at.line;
   } else if (key == "COUNT") {
     h.counts = parse_counts(words, at, "COUNT", 1 << 16);
   } else if (key == "WIDTH") {
@@ -116,7 +161,7 @@ void parse_header_line(const std::string& key, std::istringstream& words, const 
 
 void finish_header(const HeaderFields& h, const LineCursor& at, PcdLayout& layout) {
   check_sizes(h, at);
-  fill_point_size(h, layout);
+  fill_fields(h, at, layout);
   if (!h.has_points) {
     if (!h.has_width)
       throw_input_error(at.path, at.line, "the header has neither POINTS nor WIDTH");
@@ -192,6 +237,14 @@ void check_compressed_fits(const std::string& path, std::ifstream& in, const Pcd
   }
   const std::uint64_t compressed = read_le32(sizes);
   const std::uint64_t uncompressed = read_le32(sizes + 4);
+  // LZF encodes at most 264 bytes per 3-byte back-reference, so no real block expands more
+  // than 88-fold; a larger claim is corruption and must not size an allocation.
+  if (uncompressed > 100 * compressed + 1024) {
+    throw_input_error_at_offset(path, at_data + 4,
+                                "uncompressed size " + std::to_string(uncompressed) +
+                                    " is impossible for a compressed block of " +
+                                    std::to_string(compressed) + " bytes");
+  }
   if (uncompressed != l.points * l.point_step) {
     throw_input_error_at_offset(path, at_data + 4,
                                 "uncompressed size " + std::to_string(uncompressed) +
@@ -206,14 +259,16 @@ void check_compressed_fits(const std::string& path, std::ifstream& in, const Pcd
   }
 }
 
-// An ascii point takes at least two bytes (a digit and a newline); a header promising more
-// is corrupt whatever the data lines say. Smaller shortfalls are found by the line count.
+// An ascii value takes at least two bytes (a digit and a separator); a header promising
+// more values than that is corrupt whatever the data lines say, and must not size PCL's
+// buffer. Smaller shortfalls are reported from the line count after PCL's read.
 void check_ascii_bound(const std::string& path, const PcdLayout& l) {
   const std::uint64_t available = l.file_size - l.data_offset;
-  if (l.points <= (available + 1) / 2) return;
+  if (l.points <= (available + 1) / (2 * std::max<std::uint64_t>(l.values, 1))) return;
   throw_input_error_at_offset(path, static_cast<std::int64_t>(l.file_size),
                               "the header promises " + std::to_string(l.points) +
-                                  " ascii points but only " + std::to_string(available) +
+                                  " ascii points of " + std::to_string(l.values) +
+                                  " values but only " + std::to_string(available) +
                                   " bytes of data follow the header");
 }
 

@@ -4,14 +4,19 @@
 // otherwise end in an allocation failure instead of a message naming the file.
 #include <cstdint>
 #include <string>
+#include <vector>
+
+#include <pcl/PCLPointField.h>
 
 namespace lidar_slam::detail {
 
 struct PcdLayout {
-  std::uint64_t points = 0;       ///< POINTS (or WIDTH x HEIGHT)
-  std::uint64_t point_step = 0;   ///< bytes per point: sum of SIZE x COUNT
-  std::string data;               ///< ascii | binary | binary_compressed
-  std::uint64_t data_offset = 0;  ///< first byte after the DATA line
+  std::uint64_t points = 0;                ///< POINTS (or WIDTH x HEIGHT)
+  std::vector<pcl::PCLPointField> fields;  ///< FIELDS with PCL datatypes and packed offsets
+  std::uint64_t point_step = 0;            ///< bytes per point: sum of SIZE x COUNT
+  std::uint64_t values = 0;                ///< numbers per point: sum of COUNT
+  std::string data;                        ///< ascii | binary | binary_compressed
+  std::uint64_t data_offset = 0;           ///< first byte after the DATA line
   std::uint64_t file_size = 0;
   std::int64_t data_line = 0;  ///< 1-based line number of the DATA line
 };

@@ -1,5 +1,6 @@
-// PCD scans through PCL's reader, after check_pcd_layout has made sure the header's promise
-// fits in the file; the fields are then copied into Points by name, whatever their types.
+// PCD scans: check_pcd_layout first makes sure the header's promise fits in the file; binary
+// data is then read in one piece, ascii and binary_compressed through PCL's reader; the
+// fields are copied into Points by name, whatever their types.
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/io/pcd_io.h>
 
@@ -89,7 +90,29 @@ std::int64_t count_ascii_lines(const std::string& path, const detail::PcdLayout&
   return lines;
 }
 
-pcl::PCLPointCloud2 read_blob(const std::string& path, const detail::PcdLayout& layout) {
+// Binary data is the packed points as they are, so one bulk read replaces PCL's copy loop
+// (faster than PCL reading its untyped blob alone, let alone typed points; measured in
+// tests/bench/bench_pcd_read.cpp).
+pcl::PCLPointCloud2 read_binary_blob(const std::string& path, const detail::PcdLayout& layout) {
+  pcl::PCLPointCloud2 blob;
+  blob.fields = layout.fields;
+  blob.width = static_cast<std::uint32_t>(layout.points);
+  blob.height = 1;
+  blob.point_step = static_cast<std::uint32_t>(layout.point_step);
+  blob.row_step = static_cast<std::uint32_t>(layout.point_step * layout.points);
+  blob.data.resize(layout.points * layout.point_step);
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(layout.data_offset));
+  const auto wanted = static_cast<std::streamsize>(blob.data.size());
+  in.read(reinterpret_cast<char*>(blob.data.data()), wanted);
+  if (in.gcount() != wanted) {
+    throw_input_error_at_offset(path, static_cast<std::int64_t>(layout.data_offset) + in.gcount(),
+                                "file ended early while reading");
+  }
+  return blob;
+}
+
+pcl::PCLPointCloud2 read_blob_with_pcl(const std::string& path, const detail::PcdLayout& layout) {
   detail::silence_pcl();
   pcl::PCLPointCloud2 blob;
   Eigen::Vector4f origin;
@@ -105,6 +128,11 @@ pcl::PCLPointCloud2 read_blob(const std::string& path, const detail::PcdLayout& 
     }
   }
   throw_input_error(path, -1, "PCL could not read the " + layout.data + " data (malformed)");
+}
+
+pcl::PCLPointCloud2 read_blob(const std::string& path, const detail::PcdLayout& layout) {
+  if (layout.data == "binary") return read_binary_blob(path, layout);
+  return read_blob_with_pcl(path, layout);
 }
 
 struct ScanFields {
@@ -164,7 +192,7 @@ Scan read_pcd(const std::string& path) {
   const ScanFields fields = scan_fields(blob, path);
   const std::size_t n = std::size_t{blob.width} * blob.height;
   if (blob.data.size() < n * blob.point_step) {
-    throw Error(ErrorKind::kInternal, "PCL returned less data than its header", {path});
+    throw Error(ErrorKind::kInternal, "PCD blob holds less data than its header", {path});
   }
   Scan scan;
   scan.path = path;

@@ -229,7 +229,8 @@ TEST(Pcd, HeaderPromisingMorePointsThanDataIsAnErrorAtTheEnd) {
 
 TEST(Pcd, AsciiWithFewerLinesThanPointsNamesTheLine) {
   const fs::path file = scratch_dir() / "short_ascii.pcd";
-  write_file(file, pcd_header("x y z", "4 4 4", "F F F", 3, "ascii") + "1 2 3\n4 5 6\n");
+  write_file(file, pcd_header("x y z", "4 4 4", "F F F", 3, "ascii") +
+                       "1.000 2.000 3.000\n4.000 5.000 6.000\n");
   const Error e = input_error_of([&] { read_pcd(file.string()); });
   EXPECT_EQ(e.where().line, 13);  // header is 10 lines, data 2, the missing point on line 13
   EXPECT_NE(e.message().find("promises 3 points but the data has 2 lines"), std::string::npos)
@@ -253,6 +254,13 @@ TEST(Pcd, AbsurdPointCountsAreErrorsNotAllocations) {
              pcd_header("x y z", "4 4 4", "F F F", 4000000000U, "ascii") + "1 2 3\n");
   const Error ascii = input_error_of([&] { read_pcd((dir / "ascii_huge.pcd").string()); });
   EXPECT_NE(ascii.message().find("4000000000 ascii points"), std::string::npos) << ascii.message();
+
+  // Three values of at least two bytes each cannot fit in "1 2 3\n4 5 6\n" three times.
+  write_file(dir / "ascii_tight.pcd",
+             pcd_header("x y z", "4 4 4", "F F F", 3, "ascii") + "1 2 3\n4 5 6\n");
+  const Error tight = input_error_of([&] { read_pcd((dir / "ascii_tight.pcd").string()); });
+  EXPECT_NE(tight.message().find("3 ascii points of 3 values but only 12 bytes"), std::string::npos)
+      << tight.message();
 }
 
 TEST(Pcd, CorruptCompressedSizesAreErrors) {
@@ -266,6 +274,11 @@ TEST(Pcd, CorruptCompressedSizesAreErrors) {
              header + bytes_of<std::uint32_t>(2) + bytes_of<std::uint32_t>(4000000000U) + "xx");
   const Error big = input_error_of([&] { read_pcd(file.string()); });
   EXPECT_EQ(big.where().offset, static_cast<std::int64_t>(header.size() + 4));
+  EXPECT_NE(big.message().find("impossible"), std::string::npos) << big.message();
+
+  write_file(file, header + bytes_of<std::uint32_t>(2) + bytes_of<std::uint32_t>(30) + "xx");
+  const Error mismatch = input_error_of([&] { read_pcd(file.string()); });
+  EXPECT_NE(mismatch.message().find("does not match"), std::string::npos) << mismatch.message();
 }
 
 TEST(Pcd, NotAPcdIsAnError) {
