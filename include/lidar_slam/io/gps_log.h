@@ -25,10 +25,17 @@ int fix_rank(FixQuality q);
 FixQuality parse_fix_name(const std::string& name);
 const char* fix_name(FixQuality q);
 
+/// NMEA GGA quality indicator -> FixQuality: 1 single, 2 dgps, 3 (PPS) single, 4 fixed,
+/// 5 float; 0 and 6-8 (estimated, manual, simulated: not satellite fixes) -> none.
+FixQuality fix_from_nmea_quality(int quality);
+/// OXTS posmode -> FixQuality. OXTS numbers modes differently from NMEA (3 SPS, 4 differential,
+/// 5 RTK float, 6 RTK integer); see the mapping in gps_log.cpp.
+FixQuality fix_from_oxts_posmode(int posmode);
+
 struct GpsFix {
   double stamp = 0.0;  ///< seconds (same clock as the frame times of the matching sequence)
   double lat_deg = 0.0, lon_deg = 0.0, alt_m = 0.0;  ///< alt: ellipsoidal when known
-  Eigen::Vector3d enu = Eigen::Vector3d::Zero();      ///< local ENU metres
+  Eigen::Vector3d enu = Eigen::Vector3d::Zero();     ///< local ENU metres
   FixQuality fix = FixQuality::kSingle;
   int satellites = -1;
   double hdop = -1.0;
@@ -43,20 +50,47 @@ struct GpsFix {
 
 struct GpsLog {
   std::string path;
-  std::string format;  ///< "oxts", "nmea" or "csv"
+  std::string format;         ///< "oxts", "nmea" or "csv"
   std::vector<GpsFix> fixes;  ///< accepted fixes, time-ordered
   double origin_lat = 0.0, origin_lon = 0.0, origin_alt = 0.0;
   std::size_t rows_read = 0;
   /// Reason -> count of rows dropped (bad checksum, no fix, below min fix, duplicate time...).
+  /// rows_read == fixes.size() + the sum of these counts.
   std::map<std::string, std::size_t> dropped;
+  /// False when the log has no date (NMEA without RMC): stamps are then seconds since the
+  /// first day's midnight, not since the epoch.
+  bool dated = true;
+  /// Human-readable remarks about how the log was read (e.g. the missing date).
+  std::vector<std::string> notes;
 };
 
 struct GpsReadOptions {
   FixQuality min_fix = FixQuality::kSingle;
 };
 
+/// Reasons used in GpsLog::dropped.
+namespace drop_reason {
+constexpr const char* kBadChecksum = "bad checksum";
+constexpr const char* kNoFix = "no fix";
+constexpr const char* kBelowMinFix = "below min fix";
+constexpr const char* kDuplicateTime = "duplicate time";
+constexpr const char* kTimeBackwards = "time going backwards";
+constexpr const char* kNotASentence = "not an NMEA sentence";
+}  // namespace drop_reason
+
 /// Detects the format: a folder with data/*.txt + timestamps.txt (or a drive folder with
 /// oxts/) is OXTS; a file whose lines start with '$' is NMEA; otherwise CSV with a header.
 GpsLog read_gps_log(const std::string& path, const GpsReadOptions& options = {});
+
+/// The readers behind read_gps_log, for callers that know the format.
+GpsLog read_oxts(const std::string& path, const GpsReadOptions& options = {});
+GpsLog read_nmea(const std::string& path, const GpsReadOptions& options = {});
+GpsLog read_gps_csv(const std::string& path, const GpsReadOptions& options = {});
+
+/// The rules every reader ends with: drops candidates below options.min_fix, then those whose
+/// time does not increase, then converts the rest to ENU about the first accepted fix.
+/// Counts land in log.dropped; log.rows_read is left to the reader.
+void accept_fixes(const std::vector<GpsFix>& candidates, const GpsReadOptions& options,
+                  GpsLog& log);
 
 }  // namespace lidar_slam

@@ -1,0 +1,168 @@
+// KITTI raw OXTS folders: data/NNNNNNNNNN.txt holds one record of 30 numbers per frame (names
+// in dataformat.txt) and timestamps.txt the date-time of each record, line i for file i.
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "csv_text.h"
+#include "lidar_slam/common/error.h"
+#include "lidar_slam/io/gps_log.h"
+#include "lidar_slam/io/time_parse.h"
+
+namespace lidar_slam {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Field positions in a record, in the order of dataformat.txt.
+enum OxtsField : std::size_t {
+  kLat = 0,
+  kLon,
+  kAlt,
+  kRoll,
+  kPitch,
+  kYaw,
+  kVn,
+  kVe,
+  kVf,
+  kVl,
+  kVu,
+  kPosAccuracy = 23,
+  kVelAccuracy,
+  kNavstat,
+  kNumsats,
+  kPosmode,
+  kVelmode,
+  kOrimode,
+  kFieldCount
+};
+
+fs::path oxts_folder(const std::string& path) {
+  const fs::path p(path);
+  if (fs::is_directory(p / "data") && fs::is_regular_file(p / "timestamps.txt")) return p;
+  if (fs::is_directory(p / "oxts")) return p / "oxts";
+  throw_input_error(path, -1, "not a KITTI OXTS folder (needs data/ and timestamps.txt)");
+}
+
+std::vector<fs::path> record_files(const fs::path& data_dir) {
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(data_dir)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".txt") {
+      files.push_back(entry.path());
+    }
+  }
+  // Directory order is arbitrary; the zero-padded names sort into record order.
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+bool all_digits(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// Record i must be file i: a gap would silently pair records with the wrong timestamps.
+void check_numbering(const std::vector<fs::path>& files) {
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const std::string stem = files[i].stem().string();
+    if (all_digits(stem) && std::stoull(stem) != i) {
+      throw_input_error(files[i].string(), -1,
+                        "record files are not numbered 0.." + std::to_string(files.size() - 1) +
+                            " (expected record " + std::to_string(i) + " here)");
+    }
+  }
+}
+
+std::vector<double> read_timestamps(const fs::path& file) {
+  std::vector<double> stamps;
+  for (const auto& line : csv_text::read_text_lines(file.string())) {
+    if (csv_text::trim(line.text).empty()) continue;
+    const auto seconds = parse_datetime_seconds(line.text);
+    if (!seconds) {
+      throw_input_error(file.string(), static_cast<std::int64_t>(line.number),
+                        "expected a date-time 'YYYY-MM-DD HH:MM:SS.fffffffff'");
+    }
+    stamps.push_back(*seconds);
+  }
+  return stamps;
+}
+
+GpsFix read_record(const fs::path& file, std::size_t index) {
+  const std::string name = file.string();
+  std::vector<double> values;
+  std::size_t value_line = 0;
+  for (const auto& line : csv_text::read_text_lines(name)) {
+    const auto fields = csv_text::split_whitespace(line.text);
+    if (fields.empty()) continue;
+    const auto at = static_cast<std::int64_t>(line.number);
+    if (value_line != 0) throw_input_error(name, at, "a record file holds one line of values");
+    value_line = line.number;
+    if (fields.size() != kFieldCount) {
+      throw_input_error(name, at,
+                        "expected " + std::to_string(kFieldCount) +
+                            " values (see dataformat.txt), found " + std::to_string(fields.size()));
+    }
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+      const auto v = csv_text::parse_number(fields[k]);
+      if (!v) {
+        throw_input_error(
+            name, at,
+            "value " + std::to_string(k + 1) + " '" + std::string(fields[k]) + "' is not a number");
+      }
+      values.push_back(*v);
+    }
+  }
+  if (values.empty()) throw_input_error(name, 1, "empty record");
+
+  GpsFix fix;
+  fix.line = index;
+  fix.lat_deg = values[kLat];
+  fix.lon_deg = values[kLon];
+  fix.alt_m = values[kAlt];
+  fix.has_attitude = true;
+  fix.roll = values[kRoll];
+  fix.pitch = values[kPitch];
+  fix.yaw = values[kYaw];
+  fix.vf = values[kVf];
+  fix.vl = values[kVl];
+  fix.vu = values[kVu];
+  fix.accuracy_m = values[kPosAccuracy];
+  fix.navstat = static_cast<int>(values[kNavstat]);
+  fix.satellites = static_cast<int>(values[kNumsats]);
+  fix.posmode = static_cast<int>(values[kPosmode]);
+  fix.fix = fix_from_oxts_posmode(fix.posmode);
+  return fix;
+}
+
+}  // namespace
+
+GpsLog read_oxts(const std::string& path, const GpsReadOptions& options) {
+  const fs::path folder = oxts_folder(path);
+  const fs::path timestamps_file = folder / "timestamps.txt";
+  const std::vector<fs::path> files = record_files(folder / "data");
+  if (files.empty()) throw_input_error((folder / "data").string(), -1, "no record files (*.txt)");
+  check_numbering(files);
+  const std::vector<double> stamps = read_timestamps(timestamps_file);
+  if (stamps.size() != files.size()) {
+    throw_input_error(timestamps_file.string(), -1,
+                      "has " + std::to_string(stamps.size()) + " times but data/ has " +
+                          std::to_string(files.size()) + " records");
+  }
+
+  std::vector<GpsFix> candidates;
+  candidates.reserve(files.size());
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    GpsFix fix = read_record(files[i], i);
+    fix.stamp = stamps[i];
+    candidates.push_back(fix);
+  }
+
+  GpsLog log;
+  log.path = folder.string();
+  log.format = "oxts";
+  log.rows_read = candidates.size();
+  accept_fixes(candidates, options, log);
+  return log;
+}
+
+}  // namespace lidar_slam
