@@ -1,0 +1,105 @@
+#include "lidar_slam/eval/drift_table.h"
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace lidar_slam {
+namespace {
+
+std::string fixed(double value, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
+  return buffer;
+}
+
+std::string hz_text(double hz) { return hz >= 0.0 ? fixed(hz, 1) : "-"; }
+
+/// The cells of one row, in column order, as printed (md and csv share them).
+std::vector<std::string> cells(const DriftRow& r, bool with_hz) {
+  std::vector<std::string> c{r.method,
+                             fixed(r.distance_m, 3),
+                             fixed(r.drift_m, 3),
+                             fixed(r.drift_pct, 3),
+                             fixed(r.horizontal_m, 3),
+                             fixed(r.vertical_m, 3),
+                             fixed(r.ate_rmse_m, 3)};
+  if (with_hz) c.push_back(hz_text(r.hz));
+  c.push_back(std::to_string(r.matched) + "/" + std::to_string(r.frames));
+  return c;
+}
+
+std::vector<std::string> headers(bool with_hz) {
+  std::vector<std::string> h{"METHOD",         "DISTANCE (m)", "DRIFT (m)",   "PERCENTAGE",
+                             "horizontal (m)", "vertical (m)", "ATE RMSE (m)"};
+  if (with_hz) h.push_back("Hz");
+  h.push_back("frames");
+  return h;
+}
+
+}  // namespace
+
+DriftRow make_drift_row(const std::string& method, const EvalResult& result, double hz) {
+  DriftRow row;
+  row.method = method;
+  row.distance_m = result.drift.distance_m;
+  row.drift_m = result.drift.final_drift_m;
+  row.drift_pct = result.drift.drift_pct;
+  row.horizontal_m = result.drift.horizontal_drift_m;
+  row.vertical_m = result.drift.vertical_drift_m;
+  row.ate_rmse_m = result.ate.rmse_m;
+  row.hz = hz;
+  row.frames = result.trajectory_frames;
+  row.matched = result.frames.size();
+  return row;
+}
+
+std::string drift_table_markdown(const std::vector<DriftRow>& rows, bool with_hz) {
+  std::ostringstream out;
+  const auto h = headers(with_hz);
+  out << "|";
+  for (const auto& cell : h) out << " " << cell << " |";
+  out << "\n|";
+  for (std::size_t i = 0; i < h.size(); ++i) out << (i == 0 ? "---|" : "---:|");
+  out << "\n";
+  for (const DriftRow& r : rows) {
+    out << "|";
+    for (const auto& cell : cells(r, with_hz)) out << " " << cell << " |";
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string drift_table_csv(const std::vector<DriftRow>& rows, bool with_hz) {
+  std::ostringstream out;
+  out << "method,distance_m,drift_m,drift_pct,horizontal_m,vertical_m,ate_rmse_m,"
+      << (with_hz ? "hz," : "") << "frames_matched,frames\n";
+  for (const DriftRow& r : rows) {
+    auto c = cells(r, with_hz);
+    c.pop_back();
+    for (const auto& cell : c) out << cell << ",";
+    out << r.matched << "," << r.frames << "\n";
+  }
+  return out.str();
+}
+
+std::string drift_table_json(const std::vector<DriftRow>& rows, bool with_hz) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::array();
+  for (const DriftRow& r : rows) {
+    nlohmann::ordered_json row;
+    row["method"] = r.method;
+    row["distance_m"] = r.distance_m;
+    row["drift_m"] = r.drift_m;
+    row["drift_pct"] = r.drift_pct;
+    row["horizontal_m"] = r.horizontal_m;
+    row["vertical_m"] = r.vertical_m;
+    row["ate_rmse_m"] = r.ate_rmse_m;
+    if (with_hz) row["hz"] = r.hz >= 0.0 ? nlohmann::ordered_json(r.hz) : nullptr;
+    row["frames_matched"] = r.matched;
+    row["frames"] = r.frames;
+    j.push_back(row);
+  }
+  return j.dump(2) + "\n";
+}
+
+}  // namespace lidar_slam

@@ -1,0 +1,130 @@
+#include "lidar_slam/eval/reference.h"
+
+#include <cmath>
+
+#include "lidar_slam/common/error.h"
+
+namespace lidar_slam {
+namespace {
+
+ReferenceSample sample_of(const GpsFix& fix) {
+  ReferenceSample s;
+  s.stamp = fix.stamp;
+  s.position = fix.enu;
+  s.accuracy_m = fix.accuracy_m;
+  s.hdop = fix.hdop;
+  s.fix = fix.fix;
+  s.has_fix = true;
+  return s;
+}
+
+/// The velocity in ENU: vf/vl/vu are level and heading-aligned, so only yaw turns them.
+Eigen::Vector3d enu_velocity(const GpsFix& fix) {
+  const double c = std::cos(fix.yaw), s = std::sin(fix.yaw);
+  return {c * fix.vf - s * fix.vl, s * fix.vf + c * fix.vl, fix.vu};
+}
+
+void require_attitude(const GpsLog& log) {
+  if (log.fixes.empty()) throw_input_error(log.path, -1, "the GPS log holds no accepted fix");
+  if (!log.fixes.front().has_attitude) {
+    throw_input_error(log.path, -1,
+                      "the log has no attitude/velocities (not OXTS); use it as positions only");
+  }
+}
+
+}  // namespace
+
+Eigen::Isometry3d ReferenceSample::pose() const {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = orientation.toRotationMatrix();
+  pose.translation() = position;
+  return pose;
+}
+
+Eigen::Quaterniond oxts_orientation(double roll, double pitch, double yaw) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                            Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                            Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()));
+}
+
+Reference oxts_gps_reference(const GpsLog& log) {
+  require_attitude(log);
+  Reference ref;
+  ref.kind = "oxts-gps";
+  ref.file = log.path;
+  ref.has_orientation = true;
+  for (const GpsFix& fix : log.fixes) {
+    ReferenceSample s = sample_of(fix);
+    s.orientation = oxts_orientation(fix.roll, fix.pitch, fix.yaw);
+    ref.samples.push_back(s);
+  }
+  return ref;
+}
+
+Reference oxts_ins_reference(const GpsLog& log) {
+  Reference ref = oxts_gps_reference(log);
+  ref.kind = "oxts-ins";
+  Eigen::Vector3d position = log.fixes.front().enu;
+  for (std::size_t i = 0; i < log.fixes.size(); ++i) {
+    if (i > 0) {
+      const double dt = log.fixes[i].stamp - log.fixes[i - 1].stamp;
+      position += 0.5 * dt * (enu_velocity(log.fixes[i - 1]) + enu_velocity(log.fixes[i]));
+    }
+    ref.samples[i].position = position;
+  }
+  return ref;
+}
+
+Reference position_reference(const GpsLog& log) {
+  if (log.fixes.empty()) throw_input_error(log.path, -1, "the GPS log holds no accepted fix");
+  Reference ref;
+  ref.kind = log.format;
+  ref.file = log.path;
+  for (const GpsFix& fix : log.fixes) ref.samples.push_back(sample_of(fix));
+  return ref;
+}
+
+Reference pose_reference(const Trajectory& poses, const std::string& file) {
+  if (poses.empty()) throw_input_error(file, -1, "the ground-truth pose file holds no pose");
+  Reference ref;
+  ref.kind = "poses";
+  ref.file = file;
+  ref.has_orientation = true;
+  for (const StampedPose& p : poses) {
+    ReferenceSample s;
+    s.stamp = p.stamp;
+    s.position = p.pose.translation();
+    s.orientation = Eigen::Quaterniond(p.pose.rotation()).normalized();
+    ref.samples.push_back(s);
+  }
+  for (std::size_t i = 1; i < ref.samples.size(); ++i) {
+    if (!(ref.samples[i].stamp > ref.samples[i - 1].stamp)) {
+      throw_input_error(file, static_cast<std::int64_t>(i + 1),
+                        "ground-truth stamps must increase");
+    }
+  }
+  return ref;
+}
+
+void move_reference_to_body(Reference& reference, const Eigen::Isometry3d& ref_T_body,
+                            const std::string& note) {
+  if (!reference.has_orientation) {
+    throw Error(ErrorKind::kInternal, "move_reference_to_body needs an oriented reference");
+  }
+  for (ReferenceSample& s : reference.samples) {
+    const Eigen::Isometry3d body = s.pose() * ref_T_body;
+    s.position = body.translation();
+    s.orientation = Eigen::Quaterniond(body.rotation()).normalized();
+  }
+  reference.body_note = note;
+}
+
+double path_length(const std::vector<ReferenceSample>& samples) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    length += (samples[i].position - samples[i - 1].position).norm();
+  }
+  return length;
+}
+
+}  // namespace lidar_slam

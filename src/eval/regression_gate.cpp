@@ -1,0 +1,140 @@
+#include "lidar_slam/eval/regression_gate.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "lidar_slam/common/error.h"
+
+namespace lidar_slam {
+namespace {
+
+std::int64_t line_of(const YAML::Node& node) { return node.Mark().line + 1; }
+
+double number(const YAML::Node& node, const std::string& key, const std::string& file) {
+  const YAML::Node value = node[key];
+  if (!value) throw_input_error(file, line_of(node), "missing '" + key + "'");
+  try {
+    return value.as<double>();
+  } catch (const YAML::BadConversion&) {
+    throw_input_error(file, line_of(value), "'" + key + "' must be a number");
+  }
+}
+
+std::string pct(double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.3f %%", value);
+  return buffer;
+}
+
+}  // namespace
+
+Baseline parse_baseline(const std::string& yaml_text, const std::string& name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    throw_input_error(name, e.mark.line + 1, "YAML syntax error: " + e.msg);
+  }
+  if (!root.IsMap() || !root["sequences"] || !root["sequences"].IsMap()) {
+    throw_input_error(name, 1, "a baseline must have a 'sequences' map");
+  }
+  Baseline baseline;
+  baseline.file = name;
+  for (const auto& seq : root["sequences"]) {
+    const std::string sequence = seq.first.as<std::string>();
+    if (!seq.second.IsMap())
+      throw_input_error(name, line_of(seq.second),
+                        "'" + sequence + "' must map methods to entries");
+    for (const auto& method : seq.second) {
+      const YAML::Node& node = method.second;
+      const std::string method_name = method.first.as<std::string>();
+      if (!node.IsMap()) {
+        throw_input_error(
+            name, line_of(node),
+            "'" + sequence + "." + method_name + "' must be {drift_pct: X, tolerance_pct: Y}");
+      }
+      for (const auto& kv : node) {
+        const std::string key = kv.first.as<std::string>();
+        if (key != "drift_pct" && key != "tolerance_pct" && key != "measured") {
+          throw_input_error(name, line_of(kv.first), "unknown key '" + key + "'");
+        }
+      }
+      BaselineEntry entry;
+      entry.drift_pct = number(node, "drift_pct", name);
+      entry.tolerance_pct = number(node, "tolerance_pct", name);
+      if (entry.drift_pct < 0.0 || entry.tolerance_pct < 0.0) {
+        throw_input_error(name, line_of(node), "drift_pct and tolerance_pct must be >= 0");
+      }
+      entry.line = static_cast<std::size_t>(line_of(method.first));
+      baseline.sequences[sequence][method_name] = entry;
+    }
+  }
+  return baseline;
+}
+
+Baseline load_baseline(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw_input_error(path, -1, "cannot open baseline file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_baseline(text.str(), path);
+}
+
+bool GateResult::passed() const {
+  for (const GateCheck& c : checks) {
+    if (!c.passed) return false;
+  }
+  return true;
+}
+
+GateResult check_drift(const std::vector<MethodDrift>& drifts, std::optional<double> max_drift_pct,
+                       const Baseline* baseline, const std::string& sequence) {
+  GateResult gate;
+  gate.enabled = max_drift_pct.has_value() || baseline != nullptr;
+  const std::map<std::string, BaselineEntry>* entries = nullptr;
+  if (baseline) {
+    std::string key = sequence;
+    if (key.empty() && baseline->sequences.size() == 1) key = baseline->sequences.begin()->first;
+    auto it = baseline->sequences.find(key);
+    if (it == baseline->sequences.end()) {
+      std::string known;
+      for (const auto& kv : baseline->sequences) known += (known.empty() ? "" : ", ") + kv.first;
+      throw_input_error(baseline->file, -1,
+                        "no sequence '" + key + "' in the baseline (it has: " + known +
+                            "); name it with --sequence");
+    }
+    entries = &it->second;
+  }
+  auto add = [&](const MethodDrift& d, double limit, const std::string& source) {
+    GateCheck c;
+    c.method = d.method;
+    c.drift_pct = d.drift_pct;
+    c.limit_pct = limit;
+    c.limit_source = source;
+    c.margin_pct = limit - d.drift_pct;
+    c.passed = d.drift_pct <= limit;
+    c.message = d.method + ": drift " + pct(d.drift_pct) + (c.passed ? " within " : " exceeds ") +
+                pct(limit) + " (" + source + ") " +
+                (c.passed ? "with a margin of " + pct(c.margin_pct) : "by " + pct(-c.margin_pct));
+    gate.checks.push_back(c);
+  };
+  for (const MethodDrift& d : drifts) {
+    if (max_drift_pct) add(d, *max_drift_pct, "--max-drift-pct");
+    if (!entries) continue;
+    auto it = entries->find(d.method);
+    if (it == entries->end()) {
+      gate.notes.push_back(d.method + ": no baseline entry, not gated by the baseline");
+      continue;
+    }
+    const BaselineEntry& e = it->second;
+    add(d, e.drift_pct + e.tolerance_pct,
+        "baseline " + baseline->file + ":" + std::to_string(e.line) + ", " + pct(e.drift_pct) +
+            " + tolerance " + pct(e.tolerance_pct));
+  }
+  return gate;
+}
+
+}  // namespace lidar_slam

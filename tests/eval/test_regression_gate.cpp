@@ -1,0 +1,82 @@
+#include "lidar_slam/eval/regression_gate.h"
+
+#include <gtest/gtest.h>
+
+#include "lidar_slam/common/error.h"
+
+namespace lidar_slam {
+namespace {
+
+const char* kBaseline =
+    "sequences:\n"
+    "  demo:\n"
+    "    lego: {drift_pct: 2.0, tolerance_pct: 0.5}\n"
+    "    refined: {drift_pct: 1.0, tolerance_pct: 0.5}\n"
+    "  kitti:\n"
+    "    refined: {drift_pct: 1.5, tolerance_pct: 1.0}\n";
+
+TEST(RegressionGate, ParsesSequencesMethodsAndLines) {
+  const Baseline b = parse_baseline(kBaseline, "baseline.yaml");
+  ASSERT_EQ(b.sequences.size(), 2u);
+  EXPECT_DOUBLE_EQ(b.sequences.at("demo").at("lego").drift_pct, 2.0);
+  EXPECT_DOUBLE_EQ(b.sequences.at("kitti").at("refined").tolerance_pct, 1.0);
+  EXPECT_EQ(b.sequences.at("demo").at("refined").line, 4u);
+}
+
+TEST(RegressionGate, FlagsTheMethodThatRegressedAndByHowMuch) {
+  const Baseline b = parse_baseline(kBaseline, "baseline.yaml");
+  const GateResult g = check_drift({{"lego", 2.4}, {"refined", 1.8}}, std::nullopt, &b, "demo");
+  ASSERT_EQ(g.checks.size(), 2u);
+  EXPECT_TRUE(g.checks[0].passed);
+  EXPECT_NEAR(g.checks[0].margin_pct, 0.1, 1e-12);
+  EXPECT_FALSE(g.checks[1].passed);
+  EXPECT_NEAR(g.checks[1].margin_pct, -0.3, 1e-12);
+  EXPECT_NE(g.checks[1].message.find("refined"), std::string::npos);
+  EXPECT_NE(g.checks[1].message.find("by 0.300 %"), std::string::npos) << g.checks[1].message;
+  EXPECT_NE(g.checks[1].message.find("baseline.yaml:4"), std::string::npos);
+  EXPECT_FALSE(g.passed());
+}
+
+TEST(RegressionGate, CeilingAppliesToEveryMethod) {
+  const GateResult g = check_drift({{"lego", 2.4}, {"gpf", 0.4}}, 1.0, nullptr, "");
+  EXPECT_TRUE(g.enabled);
+  ASSERT_EQ(g.checks.size(), 2u);
+  EXPECT_FALSE(g.checks[0].passed);
+  EXPECT_TRUE(g.checks[1].passed);
+}
+
+TEST(RegressionGate, DisabledWithoutCeilingOrBaseline) {
+  const GateResult g = check_drift({{"lego", 99.0}}, std::nullopt, nullptr, "");
+  EXPECT_FALSE(g.enabled);
+  EXPECT_TRUE(g.passed());
+}
+
+TEST(RegressionGate, MethodWithoutEntryIsNotedNotFailed) {
+  const Baseline b = parse_baseline(kBaseline, "baseline.yaml");
+  const GateResult g = check_drift({{"gpf", 50.0}}, std::nullopt, &b, "kitti");
+  EXPECT_TRUE(g.passed());
+  ASSERT_EQ(g.notes.size(), 1u);
+  EXPECT_NE(g.notes[0].find("gpf"), std::string::npos);
+}
+
+TEST(RegressionGate, UnknownSequenceIsAnInputError) {
+  const Baseline b = parse_baseline(kBaseline, "baseline.yaml");
+  EXPECT_THROW(check_drift({{"lego", 1.0}}, std::nullopt, &b, "offroad"), Error);
+  // Several sequences and none named: the gate cannot guess.
+  EXPECT_THROW(check_drift({{"lego", 1.0}}, std::nullopt, &b, ""), Error);
+}
+
+TEST(RegressionGate, MalformedBaselineNamesTheLine) {
+  try {
+    parse_baseline("sequences:\n  demo:\n    lego: {drift_pct: 2.0, tolerence_pct: 1}\n", "b.yaml");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.where().line, 3);
+    EXPECT_NE(std::string(e.what()).find("tolerence_pct"), std::string::npos);
+  }
+  EXPECT_THROW(parse_baseline("sequences:\n  demo:\n    lego: {drift_pct: x}\n", "b"), Error);
+  EXPECT_THROW(parse_baseline("just text", "b"), Error);
+}
+
+}  // namespace
+}  // namespace lidar_slam
