@@ -16,6 +16,8 @@ namespace {
 // Real headers are a few hundred bytes; a file without a DATA line in the first MiB is not
 // a PCD (and must not make us scan gigabytes looking for one).
 constexpr std::uint64_t kMaxHeaderBytes = 1 << 20;
+// PCL sizes its buffer with a 32-bit product of POINTS and the point size.
+constexpr std::uint64_t kPclMaxBytes = std::numeric_limits<std::uint32_t>::max();
 
 struct HeaderFields {
   std::vector<std::string> names;
@@ -57,8 +59,21 @@ std::uint64_t parse_count(const std::string& token, const LineCursor& at, const 
 std::vector<std::uint64_t> parse_counts(std::istringstream& words, const LineCursor& at,
                                         const char* key, std::uint64_t max_value) {
   std::vector<std::uint64_t> values;
-  for (std::string token; words >> token;) values.push_back(parse_count(token, at, key, max_value));
+  for (std::string token; words >> token;) {
+    values.push_back(parse_count(token, at, key, max_value));
+    if (values.back() == 0) throw_input_error(at.path, at.line, std::string(key) + " 0");
+  }
   return values;
+}
+
+// PCL recognises header keys by prefix ("POINTSX" is POINTS, COLUMNS is FIELDS); the same
+// reading here keeps the checked promise identical to the one PCL allocates for.
+std::string canonical_key(const std::string& token) {
+  for (const char* key : {"VERSION", "FIELDS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT",
+                          "VIEWPOINT", "POINTS", "DATA"}) {
+    if (token.rfind(key, 0) == 0) return key;
+  }
+  return token.rfind("COLUMNS", 0) == 0 ? "FIELDS" : token;
 }
 
 std::uint64_t parse_single(std::istringstream& words, const LineCursor& at, const char* key,
@@ -191,6 +206,7 @@ PcdLayout parse_header(const std::string& path, const std::string& head) {
     std::istringstream words(line);
     std::string key;
     if (!(words >> key) || key[0] == '#') continue;
+    key = canonical_key(key);
     if (key == "DATA") {
       words >> layout.data;
       layout.data_offset = consumed;
@@ -264,12 +280,18 @@ void check_compressed_fits(const std::string& path, std::ifstream& in, const Pcd
 // buffer. Smaller shortfalls are reported from the line count after PCL's read.
 void check_ascii_bound(const std::string& path, const PcdLayout& l) {
   const std::uint64_t available = l.file_size - l.data_offset;
-  if (l.points <= (available + 1) / (2 * std::max<std::uint64_t>(l.values, 1))) return;
-  throw_input_error_at_offset(path, static_cast<std::int64_t>(l.file_size),
-                              "the header promises " + std::to_string(l.points) +
-                                  " ascii points of " + std::to_string(l.values) +
-                                  " values but only " + std::to_string(available) +
-                                  " bytes of data follow the header");
+  if (l.points > (available + 1) / (2 * std::max<std::uint64_t>(l.values, 1))) {
+    throw_input_error_at_offset(path, static_cast<std::int64_t>(l.file_size),
+                                "the header promises " + std::to_string(l.points) +
+                                    " ascii points of " + std::to_string(l.values) +
+                                    " values but only " + std::to_string(available) +
+                                    " bytes of data follow the header");
+  }
+  if (l.points * l.point_step > kPclMaxBytes) {
+    throw_input_error(
+        path, l.data_line,
+        "the header's " + point_phrase(l.points, l.point_step) + " exceed the 4 GiB PCL can read");
+  }
 }
 
 }  // namespace

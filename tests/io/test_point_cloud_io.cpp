@@ -205,6 +205,59 @@ TEST(Pcd, ReadsBinaryCompressedWrittenByPcl) {
   EXPECT_EQ(scan.points[99].intensity, 1.F);
 }
 
+TEST(Pcd, ReadsBinaryWrittenByPclWithPaddingAndMultiValueFields) {
+  // PCL writes PointXYZINormal with "_" padding fields and COUNT > 1: the direct binary
+  // reader must find x, y, z and intensity at the offsets PCL meant.
+  const fs::path file = scratch_dir() / "normals.pcd";
+  pcl::PointCloud<pcl::PointXYZINormal> cloud;
+  for (int i = 0; i < 5; ++i) {
+    pcl::PointXYZINormal p;
+    p.x = 1.F + i;
+    p.y = -2.F * i;
+    p.z = 0.5F;
+    p.intensity = 10.F * i;
+    p.normal_x = p.normal_y = 0.F;
+    p.normal_z = 1.F;
+    p.curvature = 0.25F;
+    cloud.push_back(p);
+  }
+  ASSERT_EQ(pcl::PCDWriter().writeBinary(file.string(), cloud), 0);
+  const Scan scan = read_pcd(file.string());
+  ASSERT_EQ(scan.points.size(), 5U);
+  EXPECT_EQ(scan.points[4].x, 5.F);
+  EXPECT_EQ(scan.points[4].y, -8.F);
+  EXPECT_EQ(scan.points[4].z, 0.5F);
+  EXPECT_EQ(scan.points[4].intensity, 40.F);
+}
+
+TEST(Pcd, ReadsOrganizedCloudsAndOldHeaderSpellings) {
+  const fs::path file = scratch_dir() / "organized.pcd";
+  write_file(file,
+             "VERSION .5\nCOLUMNS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT "
+             "2\nPOINTS 4\nDATA binary\n" +
+                 floats({1, 0, 0, 2, 0, 0, 3, 0, 0, 4, 0, 0}));
+  const Scan scan = read_pcd(file.string());
+  ASSERT_EQ(scan.points.size(), 4U);
+  EXPECT_EQ(scan.points[3].x, 4.F);
+}
+
+TEST(Pcd, InconsistentHeadersAreErrorsAtTheirLine) {
+  const fs::path file = scratch_dir() / "bad.pcd";
+  write_file(file,
+             "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 0 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
+  EXPECT_EQ(input_error_of([&] { read_pcd(file.string()); }).where().line, 4);
+  write_file(file, "FIELDS x y z\nSIZE 4 4\nTYPE F F F\nPOINTS 1\nDATA ascii\n1 2 3\n");
+  const Error sizes = input_error_of([&] { read_pcd(file.string()); });
+  EXPECT_NE(sizes.message().find("SIZE lists 2 values for 3 FIELDS"), std::string::npos)
+      << sizes.message();
+  write_file(file, "FIELDS x y z\nSIZE 4 4 2\nTYPE F F F\nPOINTS 1\nDATA ascii\n1 2 3\n");
+  EXPECT_EQ(input_error_of([&] { read_pcd(file.string()); }).where().line, 3);
+  write_file(file, "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nPOINTS 1\nDATA ascii\n1 2 3\n");
+  const Error width = input_error_of([&] { read_pcd(file.string()); });
+  EXPECT_NE(width.message().find("WIDTH x HEIGHT = 2 but POINTS = 1"), std::string::npos)
+      << width.message();
+}
+
 TEST(Pcd, ToleratesTrailingBytesAndDropsTheOriginPoint) {
   // The shape of the shared KITTI drive's files: a (0,0,0,0) last point and zero padding.
   const fs::path file = scratch_dir() / "kitti_like.pcd";
