@@ -129,12 +129,17 @@ bool looks_like_oxts_folder(const std::filesystem::path& dir) {
          std::filesystem::is_regular_file(dir / "timestamps.txt");
 }
 
+// CSV lines never start with '$', so one sentence among the first lines makes the file NMEA;
+// looking past the first line tolerates a receiver's start-up banner.
 bool starts_like_nmea(const std::string& path) {
+  constexpr int kLinesLookedAt = 20;
+  int looked_at = 0;
   for (const auto& line : csv_text::read_text_lines(path)) {
     std::string_view text = csv_text::trim(line.text);
     if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 byte order mark
     if (text.empty()) continue;
-    return text.front() == '$';
+    if (text.front() == '$') return true;
+    if (++looked_at == kLinesLookedAt) break;
   }
   return false;
 }

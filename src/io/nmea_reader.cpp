@@ -52,6 +52,12 @@ class LineParser {
     return *v;
   }
 
+  int integer(const Fields& f, std::size_t i, const char* what) const {
+    const auto v = csv_text::parse_integer(f[i]);
+    if (!v) fail(std::string(what) + " '" + std::string(f[i]) + "' is not an integer");
+    return *v;
+  }
+
   // hhmmss[.sss] -> seconds of the day.
   double time_of_day(const Fields& f, std::size_t i) const {
     const std::string_view t = csv_text::trim(f[i]);
@@ -95,7 +101,7 @@ bool empty_field(const Fields& f, std::size_t i) {
 // separation. Returns nullopt (and counts why) when the sentence holds no usable position.
 std::optional<Gga> parse_gga(const Fields& f, const LineParser& p, std::size_t line, Sentences& s) {
   if (f.size() < 10) p.fail("GGA has " + std::to_string(f.size()) + " fields, expected 15");
-  const int quality = empty_field(f, 6) ? 0 : static_cast<int>(p.number(f, 6, "fix quality"));
+  const int quality = empty_field(f, 6) ? 0 : p.integer(f, 6, "fix quality");
   if (quality == 0 || empty_field(f, 2) || empty_field(f, 4)) {
     ++s.dropped[drop_reason::kNoFix];
     return std::nullopt;
@@ -106,7 +112,7 @@ std::optional<Gga> parse_gga(const Fields& f, const LineParser& p, std::size_t l
   g.fix.lat_deg = p.angle(f, 2, 90.0, 'N', 'S');
   g.fix.lon_deg = p.angle(f, 4, 180.0, 'E', 'W');
   g.fix.fix = fix_from_nmea_quality(quality);
-  if (!empty_field(f, 7)) g.fix.satellites = static_cast<int>(p.number(f, 7, "satellites"));
+  if (!empty_field(f, 7)) g.fix.satellites = p.integer(f, 7, "satellites");
   if (!empty_field(f, 8)) g.fix.hdop = p.number(f, 8, "HDOP");
   if (empty_field(f, 9)) p.fail("GGA without altitude");
   // GGA gives the height above the geoid plus the geoid's height above the ellipsoid; their
@@ -137,7 +143,10 @@ std::optional<RmcDate> parse_rmc(const Fields& f, const LineParser& p) {
 // GST: 1 time, 6 and 7 the 1-sigma errors of latitude and longitude in metres; the
 // horizontal sigma is their root mean square. Belongs to the GGA of the same time.
 void apply_gst(const Fields& f, const LineParser& p, Sentences& s) {
-  if (f.size() < 8 || empty_field(f, 6) || empty_field(f, 7) || s.ggas.empty()) return;
+  if (f.size() < 8 || empty_field(f, 1) || empty_field(f, 6) || empty_field(f, 7) ||
+      s.ggas.empty()) {
+    return;  // a GST without errors or without a GGA to belong to carries nothing
+  }
   const double time_of_day = p.time_of_day(f, 1);
   Gga& last = s.ggas.back();
   if (std::fabs(last.time_of_day - time_of_day) > 1e-6) return;

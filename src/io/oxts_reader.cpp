@@ -1,6 +1,7 @@
 // KITTI raw OXTS folders: data/NNNNNNNNNN.txt holds one record of 30 numbers per frame (names
 // in dataformat.txt) and timestamps.txt the date-time of each record, line i for file i.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -87,6 +88,16 @@ std::vector<double> read_timestamps(const fs::path& file) {
   return stamps;
 }
 
+// Status fields are integers that KITTI sometimes prints as "4.00000000000000".
+int status_value(double value, const std::string& file, std::size_t line, const char* name) {
+  if (value != std::floor(value) || std::fabs(value) > 1e9) {
+    throw_input_error(
+        file, static_cast<std::int64_t>(line),
+        std::string(name) + " " + csv_text::format("%g", value) + " is not an integer");
+  }
+  return static_cast<int>(value);
+}
+
 GpsFix read_record(const fs::path& file, std::size_t index) {
   const std::string name = file.string();
   std::vector<double> values;
@@ -127,9 +138,9 @@ GpsFix read_record(const fs::path& file, std::size_t index) {
   fix.vl = values[kVl];
   fix.vu = values[kVu];
   fix.accuracy_m = values[kPosAccuracy];
-  fix.navstat = static_cast<int>(values[kNavstat]);
-  fix.satellites = static_cast<int>(values[kNumsats]);
-  fix.posmode = static_cast<int>(values[kPosmode]);
+  fix.navstat = status_value(values[kNavstat], name, value_line, "navstat");
+  fix.satellites = status_value(values[kNumsats], name, value_line, "numsats");
+  fix.posmode = status_value(values[kPosmode], name, value_line, "posmode");
   fix.fix = fix_from_oxts_posmode(fix.posmode);
   return fix;
 }

@@ -119,7 +119,10 @@ Trajectory read_tum(const std::string& path) {
     }
     const std::vector<double> v = parse_numbers(fields, path, line.number);
     const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
-    if (q.norm() < 1e-6) throw_input_error(path, at, "quaternion is zero");
+    const double norm = q.norm();
+    if (!(norm > 1e-6 && norm < 1e6)) {
+      throw_input_error(path, at, "quaternion has length " + csv_text::format("%g", norm));
+    }
     StampedPose pose;
     pose.stamp = v[0];
     pose.pose.linear() = rotation_from_tum(q);

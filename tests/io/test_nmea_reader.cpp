@@ -147,5 +147,22 @@ TEST(NmeaReader, MalformedNumberIsAnErrorWithLine) {
   }
 }
 
+TEST(NmeaReader, BannerBeforeTheSentencesIsStillNmea) {
+  const auto path =
+      write_text(fresh_dir() / "log.txt",
+                 std::string("u-blox AG - www.u-blox.com\n") + kRmc + "\n" + kGga + "\n");
+  const GpsLog log = read_gps_log(path);
+  EXPECT_EQ(log.format, "nmea");
+  EXPECT_EQ(log.fixes.size(), 1u);
+  EXPECT_EQ(dropped(log, drop_reason::kNotASentence), 1u);
+}
+
+TEST(NmeaReader, OutOfRangeIntegersAreErrorsNotOverflow) {
+  EXPECT_THROW(read(line("GPGGA,123519,4807.038,N,01131.000,E,1e12,08,0.9,545.4,M,46.9,M,,")),
+               Error);
+  EXPECT_THROW(read(line("GPGGA,123519,4807.038,N,01131.000,E,1,9e99,0.9,545.4,M,46.9,M,,")),
+               Error);
+}
+
 }  // namespace
 }  // namespace lidar_slam

@@ -12,7 +12,8 @@ namespace lidar_slam {
 /// when a fix states one). Stamps are epoch seconds: RMC gets the UTC date, times are written
 /// to 1 ms, latitude/longitude minutes to 1e-7 (0.2 mm), altitude to 0.1 mm. The altitude
 /// field holds the ellipsoidal height and the geoid separation is written as 0, so
-/// altitude + separation gives alt_m back.
+/// altitude + separation gives alt_m back. A fix of quality none is written with quality 0
+/// (and RMC status V), which readers drop as "no fix".
 void write_nmea(const std::string& path, const std::vector<GpsFix>& fixes);
 
 /// "time,lat,lon,alt,fix,accuracy": time %.9f, degrees to 1e-10, altitude to 0.1 mm, fix on
