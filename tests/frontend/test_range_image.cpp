@@ -85,13 +85,40 @@ TEST(RowsFromScanOrder, OneRowPerLaserSweepEitherOrder) {
 
 TEST(RowsFromScanOrder, RejectsCloudsNotStoredLaserByLaser) {
   const auto points = laser_by_laser(8, 100, true);
-  EXPECT_TRUE(rows_from_scan_order(points, yaws(points), 16).empty());  // 8 sweeps, not 16
+  EXPECT_TRUE(rows_from_scan_order(points, yaws(points), 20).empty());  // 8 sweeps, not 20
   // Firing order (all lasers at one azimuth, then the next azimuth) has a single sweep.
   std::vector<Point> firing;
   for (int i = 0; i < 100; ++i) {
     for (int k = 0; k < 8; ++k) firing.push_back(points[static_cast<std::size_t>(k * 100 + i)]);
   }
   EXPECT_TRUE(rows_from_scan_order(firing, yaws(firing), 8).empty());
+  // Laser by laser but each turn starting behind the sensor: the wraps split every row.
+  std::vector<Point> from_behind;
+  for (int k = 0; k < 8; ++k) {
+    for (int i = 0; i < 100; ++i) {
+      from_behind.push_back(points[static_cast<std::size_t>(k * 100 + (i + 50) % 100)]);
+    }
+  }
+  EXPECT_TRUE(rows_from_scan_order(from_behind, yaws(from_behind), 8).empty());
+}
+
+TEST(RowsFromScanOrder, TruncatedFileKeepsItsFirstLasers) {
+  auto points = laser_by_laser(8, 100, true);
+  points.resize(5 * 100 + 40);  // the file ends inside the sixth laser (row 2)
+  const auto rows = rows_from_scan_order(points, yaws(points), 8);
+  ASSERT_EQ(rows.size(), points.size());
+  EXPECT_EQ(rows[0], 7);
+  EXPECT_EQ(rows[499], 3);
+  EXPECT_EQ(rows[539], 2);
+}
+
+TEST(RowsFromScanOrder, StrayPointsAfterTheLastWrapAreDropped) {
+  auto points = laser_by_laser(8, 100, true);
+  points.push_back(points.front());
+  const auto rows = rows_from_scan_order(points, yaws(points), 8);
+  ASSERT_EQ(rows.size(), points.size());
+  EXPECT_EQ(rows[799], 0);
+  EXPECT_EQ(rows.back(), -1);
 }
 
 TEST(ProjectScan, RingRowsAzimuthColumnsRangeLimitsAndMount) {

@@ -17,10 +17,12 @@ std::vector<double> elevation_table(const SensorOptions& sensor);
 int nearest_row(const std::vector<double>& table_deg, double elevation_deg);
 
 /// Rows from the storage order of a cloud written laser by laser (KITTI's HDL-64E files):
-/// each laser sweeps a full turn, so a new laser starts where the azimuth wraps back. Returns
-/// one row per point when exactly `rows` sweeps are found (ordered top-down or bottom-up,
-/// decided by their mean elevation), else an empty vector, meaning the cloud is not stored
-/// that way. `azimuth_rad` holds atan2(y, x) of each point.
+/// each laser sweeps a full turn, so a new laser starts where the azimuth wraps back. Sweeps
+/// are ordered top-down or bottom-up (decided by their mean elevation) and counted from the
+/// start of the file, so a file cut short loses its last lasers, not the row assignment.
+/// Sweeps of a few points are not lasers and get row -1. Returns an empty vector when the
+/// cloud is not stored that way (more sweeps than rows, or fewer than half).
+/// `azimuth_rad` holds atan2(y, x) of each point.
 std::vector<std::int16_t> rows_from_scan_order(const std::vector<Point>& points,
                                                const std::vector<float>& azimuth_rad, int rows);
 
