@@ -1,0 +1,171 @@
+#include "lidar_slam/report/drift_report.h"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "lidar_slam/common/error.h"
+#include "lidar_slam/report/svg_plot.h"
+
+namespace lidar_slam {
+namespace {
+
+std::string fixed(double v, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, v);
+  return buffer;
+}
+
+std::string optional_m(double v) { return v >= 0.0 ? fixed(v, 2) + " m" : "not stated"; }
+
+std::string accuracy_text(const ReferenceAccuracy& a) {
+  if (a.fix.empty()) return "ground truth";
+  std::string s = "fix " + a.fix + ", accuracy " + optional_m(a.accuracy_m);
+  if (a.hdop >= 0.0) s += ", HDOP " + fixed(a.hdop, 1);
+  return s;
+}
+
+void metrics_section(std::ostringstream& out, const EvalResult& r) {
+  out << "| metric | value |\n|---|---:|\n"
+      << "| reference distance | " << fixed(r.drift.distance_m, 3) << " m |\n"
+      << "| final drift (3-D) | " << fixed(r.drift.final_drift_m, 3) << " m |\n"
+      << "| drift | " << fixed(r.drift.drift_pct, 3) << " % |\n"
+      << "| horizontal drift | " << fixed(r.drift.horizontal_drift_m, 3) << " m |\n"
+      << "| vertical drift | " << fixed(r.drift.vertical_drift_m, 3) << " m |\n"
+      << "| ATE RMSE / mean / median / max | " << fixed(r.ate.rmse_m, 3) << " / "
+      << fixed(r.ate.mean_m, 3) << " / " << fixed(r.ate.median_m, 3) << " / "
+      << fixed(r.ate.max_m, 3) << " m |\n"
+      << "| RPE per " << fixed(r.rpe.delta_m, 1) << " m (RMSE, " << r.rpe.pairs << " pairs) | "
+      << fixed(r.rpe.rmse_m, 3) << " m";
+  if (r.rpe.has_rotation) out << ", " << fixed(r.rpe.rotation_rmse_deg, 3) << " deg";
+  out << " |\n| KITTI segments (" << r.kitti.segments << ") | " << fixed(r.kitti.translation_pct, 3)
+      << " %";
+  if (r.kitti.has_rotation) out << ", " << fixed(r.kitti.rotation_deg_per_m, 5) << " deg/m";
+  out << " |\n\n";
+  if (!r.kitti.note.empty()) out << "KITTI segment metric: " << r.kitti.note << ".\n\n";
+  out << "Reference accuracy: start " << accuracy_text(r.accuracy_start) << "; end "
+      << accuracy_text(r.accuracy_end) << ". " << r.accuracy_note << ".\n\n";
+}
+
+void reference_section(std::ostringstream& out, const EvalResult& r) {
+  out << "- reference: `" << r.reference_kind << "` from `" << r.reference_file << "`"
+      << (r.reference_has_orientation ? " (with orientation)" : " (positions only)") << "\n";
+  if (!r.reference_body_note.empty()) out << "- body placement: " << r.reference_body_note << "\n";
+  out << "- alignment: `" << align_mode_name(r.alignment.mode) << "`: " << r.alignment.detail
+      << " (" << r.alignment.frames_used << " frames)";
+  if (r.alignment.mode == AlignMode::kSim3) out << ", scale " << fixed(r.alignment.scale, 5);
+  out << "\n- frames: " << r.frames.size() << " of " << r.trajectory_frames << " matched, "
+      << r.association.unmatched << " unmatched";
+  for (const auto& [reason, count] : r.association.reasons) {
+    out << "; " << count << " " << reason;
+  }
+  out << " (clock offset " << fixed(r.association.clock_offset_s, 4) << " s, max gap "
+      << fixed(r.association.max_gap_s, 2) << " s)\n\n";
+}
+
+void gate_section(std::ostringstream& out, const GateResult& gate) {
+  if (!gate.enabled) return;
+  out << "## Regression gate: " << (gate.passed() ? "passed" : "REGRESSION") << "\n\n";
+  for (const auto& c : gate.checks)
+    out << "- " << (c.passed ? "ok: " : "FAIL: ") << c.message << "\n";
+  for (const auto& n : gate.notes) out << "- note: " << n << "\n";
+  out << "\n";
+}
+
+void context_section(std::ostringstream& out, const ReportContext& c) {
+  out << "## Run settings\n\n";
+  if (!c.command_line.empty()) out << "```\n" << c.command_line << "\n```\n\n";
+  for (const auto& [key, value] : c.settings) out << "- " << key << ": " << value << "\n";
+  out << "\n## Files\n\n";
+  for (const auto& [name, what] : c.files) {
+    out << "- [" << name << "](" << name << "): " << what << "\n";
+  }
+}
+
+}  // namespace
+
+std::string trajectories_svg(const std::vector<NamedResult>& results, const std::string& title) {
+  std::vector<PlotSeries> series;
+  if (!results.empty() && results.front().result) {
+    PlotSeries ref{
+        "reference (" + results.front().result->reference_kind + ")", {}, "#000000", true, true};
+    for (const auto& f : results.front().result->frames) {
+      ref.points.emplace_back(f.reference.translation().x(), f.reference.translation().y());
+    }
+    series.push_back(ref);
+  }
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    PlotSeries s{results[i].method, {}, palette_colour(i), false, true};
+    for (const auto& f : results[i].result->frames) {
+      s.points.emplace_back(f.estimate.translation().x(), f.estimate.translation().y());
+    }
+    series.push_back(s);
+  }
+  PlotOptions o;
+  o.title = title;
+  o.x_label = "x / east (m)";
+  o.y_label = "y / north (m)";
+  o.equal_aspect = true;
+  return render_svg_plot(series, o);
+}
+
+std::string error_over_distance_svg(const std::vector<NamedResult>& results,
+                                    const std::string& title) {
+  std::vector<PlotSeries> series;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    PlotSeries s{results[i].method, {}, palette_colour(i), false, false};
+    for (const auto& f : results[i].result->frames) {
+      s.points.emplace_back(f.distance_m,
+                            (f.estimate.translation() - f.reference.translation()).norm());
+    }
+    series.push_back(s);
+  }
+  PlotOptions o;
+  o.title = title;
+  o.x_label = "distance along the reference (m)";
+  o.y_label = "position error (m)";
+  return render_svg_plot(series, o);
+}
+
+std::string eval_report_markdown(const NamedResult& result, const GateResult& gate,
+                                 const ReportContext& context) {
+  std::ostringstream out;
+  const EvalResult& r = *result.result;
+  out << "# " << context.title << "\n\n";
+  out << drift_table_markdown({make_drift_row(result.method, r, -1.0)}, false) << "\n";
+  reference_section(out, r);
+  metrics_section(out, r);
+  gate_section(out, gate);
+  out << "![trajectories](trajectories.svg)\n\n![error over distance](error_over_distance.svg)\n\n";
+  context_section(out, context);
+  return out.str();
+}
+
+std::string compare_report_markdown(const std::vector<NamedResult>& results,
+                                    const std::vector<DriftRow>& rows, const GateResult& gate,
+                                    const ReportContext& context) {
+  std::ostringstream out;
+  out << "# " << context.title << "\n\n"
+      << drift_table_markdown(rows, false)
+      << "\nRates (Hz) are wall-clock figures and live only in [table.md](table.md), "
+         "[table.csv](table.csv) and [table.json](table.json); every other file is "
+         "byte-identical between runs.\n\n"
+      << "![trajectories](trajectories.svg)\n\n![error over distance](error_over_distance.svg)\n\n";
+  gate_section(out, gate);
+  for (const auto& nr : results) {
+    out << "## " << nr.method << "\n\n";
+    reference_section(out, *nr.result);
+    metrics_section(out, *nr.result);
+  }
+  context_section(out, context);
+  return out.str();
+}
+
+void write_text_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw_input_error(path, -1, "cannot write file");
+  out << text;
+  if (!out.flush()) throw_input_error(path, -1, "write failed");
+}
+
+}  // namespace lidar_slam

@@ -1,0 +1,208 @@
+#include "lidar_slam/report/svg_plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+namespace lidar_slam {
+namespace {
+
+constexpr double kLeft = 75.0, kRight = 20.0, kTop = 45.0, kBottom = 60.0;
+
+std::string num(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.2f", v);
+  return buffer;
+}
+
+std::string escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string tick_label(double v, double step) {
+  const int digits = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step)));
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, std::abs(v) < 1e-12 ? 0.0 : v);
+  return buffer;
+}
+
+/// Data range -> pixels.
+struct Frame {
+  double x0, x1, y0, y1;      // data bounds
+  double px0, px1, py0, py1;  // pixel box (py0 is the top)
+  double x(double v) const { return px0 + (v - x0) / (x1 - x0) * (px1 - px0); }
+  double y(double v) const { return py1 - (v - y0) / (y1 - y0) * (py1 - py0); }
+};
+
+Frame make_frame(const std::vector<PlotSeries>& series, const PlotOptions& o) {
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+  for (const auto& s : series) {
+    for (const auto& p : s.points) {
+      if (!std::isfinite(p.x()) || !std::isfinite(p.y())) continue;
+      x0 = std::min(x0, p.x());
+      x1 = std::max(x1, p.x());
+      y0 = std::min(y0, p.y());
+      y1 = std::max(y1, p.y());
+    }
+  }
+  if (!std::isfinite(x0)) x0 = 0.0, x1 = 1.0, y0 = 0.0, y1 = 1.0;
+  // Never a zero-width axis; a little air around the data.
+  const double span = std::max({x1 - x0, y1 - y0, 1e-3});
+  if (x1 - x0 < 1e-9) x0 -= 0.5 * span, x1 += 0.5 * span;
+  if (y1 - y0 < 1e-9) y0 -= 0.5 * span, y1 += 0.5 * span;
+  const double mx = 0.05 * (x1 - x0), my = 0.05 * (y1 - y0);
+  Frame f{x0 - mx, x1 + mx, y0 - my, y1 + my, kLeft, o.width - kRight, kTop, o.height - kBottom};
+  if (o.equal_aspect) {
+    const double sx = (f.px1 - f.px0) / (f.x1 - f.x0), sy = (f.py1 - f.py0) / (f.y1 - f.y0);
+    if (sx > sy) {
+      const double grow = ((f.px1 - f.px0) / sy - (f.x1 - f.x0)) / 2.0;
+      f.x0 -= grow, f.x1 += grow;
+    } else {
+      const double grow = ((f.py1 - f.py0) / sx - (f.y1 - f.y0)) / 2.0;
+      f.y0 -= grow, f.y1 += grow;
+    }
+  }
+  return f;
+}
+
+void axes(std::ostringstream& out, const Frame& f, const PlotOptions& o) {
+  out << "<rect x=\"" << num(f.px0) << "\" y=\"" << num(f.py0) << "\" width=\""
+      << num(f.px1 - f.px0) << "\" height=\"" << num(f.py1 - f.py0)
+      << "\" fill=\"none\" stroke=\"#444\"/>\n";
+  const auto xt = nice_ticks(f.x0, f.x1), yt = nice_ticks(f.y0, f.y1);
+  const double xs = xt.size() > 1 ? xt[1] - xt[0] : 1.0, ys = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
+  for (double t : xt) {
+    const double x = f.x(t);
+    out << "<line x1=\"" << num(x) << "\" y1=\"" << num(f.py0) << "\" x2=\"" << num(x) << "\" y2=\""
+        << num(f.py1) << "\" stroke=\"#ddd\"/>\n"
+        << "<text x=\"" << num(x) << "\" y=\"" << num(f.py1 + 18) << "\" text-anchor=\"middle\">"
+        << tick_label(t, xs) << "</text>\n";
+  }
+  for (double t : yt) {
+    const double y = f.y(t);
+    out << "<line x1=\"" << num(f.px0) << "\" y1=\"" << num(y) << "\" x2=\"" << num(f.px1)
+        << "\" y2=\"" << num(y) << "\" stroke=\"#ddd\"/>\n"
+        << "<text x=\"" << num(f.px0 - 8) << "\" y=\"" << num(y + 4) << "\" text-anchor=\"end\">"
+        << tick_label(t, ys) << "</text>\n";
+  }
+  out << "<text x=\"" << num(0.5 * (f.px0 + f.px1)) << "\" y=\"" << num(o.height - 15.0)
+      << "\" text-anchor=\"middle\">" << escape(o.x_label) << "</text>\n"
+      << "<text transform=\"translate(18," << num(0.5 * (f.py0 + f.py1))
+      << ") rotate(-90)\" text-anchor=\"middle\">" << escape(o.y_label) << "</text>\n"
+      << "<text x=\"" << num(0.5 * o.width) << "\" y=\"25\" text-anchor=\"middle\" "
+      << "font-size=\"16\" font-weight=\"bold\">" << escape(o.title) << "</text>\n";
+}
+
+void polyline(std::ostringstream& out, const Frame& f, const PlotSeries& s) {
+  out << "<polyline fill=\"none\" stroke=\"" << s.colour << "\" stroke-width=\"2\""
+      << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << " points=\"";
+  bool first = true;
+  for (const auto& p : s.points) {
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y())) continue;
+    out << (first ? "" : " ") << num(f.x(p.x())) << "," << num(f.y(p.y()));
+    first = false;
+  }
+  out << "\"><title>" << escape(s.name) << "</title></polyline>\n";
+  if (s.mark_ends && !s.points.empty()) {
+    const auto& a = s.points.front();
+    const auto& b = s.points.back();
+    out << "<circle cx=\"" << num(f.x(a.x())) << "\" cy=\"" << num(f.y(a.y()))
+        << "\" r=\"5\" fill=\"white\" stroke=\"" << s.colour << "\" stroke-width=\"2\"/>\n"
+        << "<rect x=\"" << num(f.x(b.x()) - 4) << "\" y=\"" << num(f.y(b.y()) - 4)
+        << "\" width=\"8\" height=\"8\" fill=\"" << s.colour << "\"/>\n";
+  }
+}
+
+void legend(std::ostringstream& out, const Frame& f, const std::vector<PlotSeries>& series) {
+  const bool ends =
+      std::any_of(series.begin(), series.end(), [](const PlotSeries& s) { return s.mark_ends; });
+  const double rows = static_cast<double>(series.size() + (ends ? 1 : 0));
+  std::size_t longest = 12;
+  for (const auto& s : series) longest = std::max(longest, s.name.size());
+  const double w = 45.0 + 7.5 * static_cast<double>(longest), h = 10.0 + 20.0 * rows;
+  const double x = f.px1 - w - 10.0, y = f.py0 + 10.0;
+  out << "<g class=\"legend\">\n<rect x=\"" << num(x) << "\" y=\"" << num(y) << "\" width=\""
+      << num(w) << "\" height=\"" << num(h)
+      << "\" fill=\"white\" fill-opacity=\"0.85\" stroke=\"#999\"/>\n";
+  double row_y = y + 20.0;
+  for (const auto& s : series) {
+    out << "<line x1=\"" << num(x + 8) << "\" y1=\"" << num(row_y - 4) << "\" x2=\"" << num(x + 33)
+        << "\" y2=\"" << num(row_y - 4) << "\" stroke=\"" << s.colour << "\" stroke-width=\"2\""
+        << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << "/>\n"
+        << "<text x=\"" << num(x + 40) << "\" y=\"" << num(row_y) << "\">" << escape(s.name)
+        << "</text>\n";
+    row_y += 20.0;
+  }
+  if (ends) {
+    out << "<circle cx=\"" << num(x + 14) << "\" cy=\"" << num(row_y - 4)
+        << "\" r=\"4\" fill=\"white\" stroke=\"#444\" stroke-width=\"2\"/>\n"
+        << "<rect x=\"" << num(x + 25) << "\" y=\"" << num(row_y - 8)
+        << "\" width=\"8\" height=\"8\" fill=\"#444\"/>\n"
+        << "<text x=\"" << num(x + 40) << "\" y=\"" << num(row_y) << "\">start / end</text>\n";
+  }
+  out << "</g>\n";
+}
+
+}  // namespace
+
+const char* palette_colour(std::size_t index) {
+  // Okabe-Ito, without black (kept for the reference) and yellow (hard to see on white).
+  static const char* const kColours[] = {"#d55e00", "#0072b2", "#009e73",
+                                         "#cc79a7", "#e69f00", "#56b4e9"};
+  return kColours[index % (sizeof(kColours) / sizeof(kColours[0]))];
+}
+
+std::vector<double> nice_ticks(double lo, double hi, int target) {
+  std::vector<double> ticks;
+  if (!(hi > lo) || target < 1) return ticks;
+  const double raw = (hi - lo) / target;
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = magnitude;
+  for (double m : {1.0, 2.0, 5.0, 10.0}) {
+    step = m * magnitude;
+    if (step >= raw) break;
+  }
+  // Multiples of the step, not a running sum, so rounding does not creep into the labels.
+  for (double k = std::ceil(lo / step); k * step <= hi + 1e-9 * step; k += 1.0) {
+    ticks.push_back(k == 0.0 ? 0.0 : k * step);
+  }
+  return ticks;
+}
+
+std::string render_svg_plot(const std::vector<PlotSeries>& series, const PlotOptions& options) {
+  const Frame f = make_frame(series, options);
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << options.width << "\" height=\""
+      << options.height << "\" viewBox=\"0 0 " << options.width << " " << options.height
+      << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  axes(out, f, options);
+  for (const auto& s : series) polyline(out, f, s);
+  legend(out, f, series);
+  out << "</svg>\n";
+  return out.str();
+}
+
+}  // namespace lidar_slam
