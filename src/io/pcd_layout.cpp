@@ -171,6 +171,9 @@ void parse_header_line(const std::string& key, std::istringstream& words, const 
   } else if (key == "POINTS") {
     layout.points = parse_single(words, at, "POINTS", k32);
     h.has_points = true;
+  } else if (key != "VERSION" && key != "VIEWPOINT") {
+    throw_input_error(at.path, at.line,
+                      "unknown header line '" + key.substr(0, 40) + "': not a PCD header");
   }
 }
 
@@ -202,10 +205,13 @@ PcdLayout parse_header(const std::string& path, const std::string& head) {
   for (std::string line; std::getline(in, line);) {
     ++at.line;
     consumed += line.size() + (in.eof() ? 0 : 1);
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
     std::istringstream words(line);
     std::string key;
-    if (!(words >> key) || key[0] == '#') continue;
+    // PCL stops reading its header at a line it does not know (a blank one with spaces
+    // included) and then reads garbage, so such a line is an error here.
+    if (!(words >> key)) throw_input_error(path, at.line, "blank header line");
+    if (key[0] == '#') continue;
     key = canonical_key(key);
     if (key == "DATA") {
       words >> layout.data;

@@ -256,6 +256,14 @@ TEST(Pcd, InconsistentHeadersAreErrorsAtTheirLine) {
   const Error width = input_error_of([&] { read_pcd(file.string()); });
   EXPECT_NE(width.message().find("WIDTH x HEIGHT = 2 but POINTS = 1"), std::string::npos)
       << width.message();
+  // PCL stops at lines it does not know and then reads the data as garbage (a crash found
+  // by fuzzing binary_compressed input), so they are rejected before PCL sees them.
+  write_file(file,
+             "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 1\nVEM-2M-2M\nDATA ascii\n1 2 3\n");
+  const Error unknown = input_error_of([&] { read_pcd(file.string()); });
+  EXPECT_EQ(unknown.where().line, 5);
+  write_file(file, "FIELDS x y z\nSIZE 4 4 4\n  \nTYPE F F F\nPOINTS 1\nDATA ascii\n1 2 3\n");
+  EXPECT_EQ(input_error_of([&] { read_pcd(file.string()); }).where().line, 3);
 }
 
 TEST(Pcd, ToleratesTrailingBytesAndDropsTheOriginPoint) {
@@ -337,8 +345,13 @@ TEST(Pcd, CorruptCompressedSizesAreErrors) {
 TEST(Pcd, NotAPcdIsAnError) {
   const fs::path file = scratch_dir() / "garbage.pcd";
   write_file(file, std::string(5000, 'x'));
-  const Error e = input_error_of([&] { read_pcd(file.string()); });
-  EXPECT_NE(e.message().find("no DATA line"), std::string::npos) << e.message();
+  const Error garbage = input_error_of([&] { read_pcd(file.string()); });
+  EXPECT_EQ(garbage.where().line, 1);
+  EXPECT_NE(garbage.message().find("not a PCD header"), std::string::npos) << garbage.message();
+  EXPECT_LT(garbage.message().size(), 100U);
+  write_file(file, "# only comments\nVERSION 0.7\n");
+  const Error no_data = input_error_of([&] { read_pcd(file.string()); });
+  EXPECT_NE(no_data.message().find("no DATA line"), std::string::npos) << no_data.message();
 }
 
 TEST(Pcd, MissingCoordinateOrWrongFieldTypeIsAnError) {
