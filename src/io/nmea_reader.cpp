@@ -133,7 +133,9 @@ std::optional<RmcDate> parse_rmc(const Fields& f, const LineParser& p) {
   const int day = *v / 10000, month = (*v / 100) % 100, yy = *v % 100;
   if (day < 1 || day > 31 || month < 1 || month > 12)
     p.fail("date '" + std::string(d) + "' out of range");
-  const int year = yy < 80 ? 2000 + yy : 1900 + yy;  // NMEA's two-digit year
+  // NMEA's two-digit year, pivoting like Unix time (1970-2069): GPS logs are all after 1980,
+  // and simulated logs whose clock starts at 0 (1970-01-01) round-trip.
+  const int year = yy >= 70 ? 1900 + yy : 2000 + yy;
   RmcDate r;
   r.day_start = static_cast<double>(days_from_civil(year, month, day)) * kDay;
   r.time_of_day = p.time_of_day(f, 1);
@@ -213,6 +215,9 @@ GpsLog read_nmea(const std::string& path, const GpsReadOptions& options) {
   log.dated = !s.dates.empty();
   if (!log.dated) {
     log.notes.push_back("no RMC sentence: stamps are seconds of day, without a date");
+  }
+  if (s.ggas.empty() && log.dropped.empty()) {
+    log.notes.push_back("no GGA sentence: NMEA positions are read from GGA only");
   }
 
   std::vector<GpsFix> candidates;

@@ -92,6 +92,22 @@ TEST(GpsWriter, NmeaLinesCarryValidChecksumsAndTheUtcDate) {
   EXPECT_NE(lines[1].find(",010121,"), std::string::npos) << lines[1];
 }
 
+TEST(GpsWriter, NmeaRoundTripsASimulatorClockStartingAtZero) {
+  const auto path = (fresh_dir() / "sim.nmea").string();
+  std::vector<GpsFix> fixes(3);
+  for (int i = 0; i < 3; ++i) {
+    fixes[i].stamp = 0.1 * i;
+    fixes[i].lat_deg = 49.0 + 1e-5 * i;
+    fixes[i].lon_deg = 8.4;
+    fixes[i].fix = FixQuality::kRtkFixed;
+  }
+  write_nmea(path, fixes);
+  const GpsLog log = read_gps_log(path);
+  ASSERT_EQ(log.fixes.size(), 3u);
+  EXPECT_TRUE(log.dated);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(log.fixes[i].stamp, 0.1 * i, 1e-9);
+}
+
 TEST(GpsWriter, CsvRoundTripsToFormatPrecisionAndIsDeterministic) {
   const auto dir = fresh_dir();
   const std::vector<GpsFix> fixes = sample_fixes();

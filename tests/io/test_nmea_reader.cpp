@@ -147,6 +147,14 @@ TEST(NmeaReader, MalformedNumberIsAnErrorWithLine) {
   }
 }
 
+TEST(NmeaReader, RmcOnlyLogSaysWhyItHasNoFixes) {
+  const GpsLog log = read(std::string(kRmc) + "\n");
+  EXPECT_TRUE(log.fixes.empty());
+  EXPECT_EQ(log.rows_read, 0u);
+  ASSERT_EQ(log.notes.size(), 1u);
+  EXPECT_NE(log.notes[0].find("GGA"), std::string::npos);
+}
+
 TEST(NmeaReader, BannerBeforeTheSentencesIsStillNmea) {
   const auto path =
       write_text(fresh_dir() / "log.txt",

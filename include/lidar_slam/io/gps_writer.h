@@ -9,7 +9,8 @@
 namespace lidar_slam {
 
 /// One $GPGGA + $GPRMC pair per fix, with valid checksums (plus $GPGST carrying the accuracy
-/// when a fix states one). Stamps are epoch seconds: RMC gets the UTC date, times are written
+/// when a fix states one). Stamps are epoch seconds, 1970-2069 (RMC's two-digit year; a clock
+/// starting at 0 is 1970-01-01): RMC gets the UTC date, times are written
 /// to 1 ms, latitude/longitude minutes to 1e-7 (0.2 mm), altitude to 0.1 mm. The altitude
 /// field holds the ellipsoidal height and the geoid separation is written as 0, so
 /// altitude + separation gives alt_m back. A fix of quality none is written with quality 0
