@@ -34,9 +34,11 @@ class FrameSource {
   const std::vector<double>& stamps() const { return stamps_; }
   /// Human-readable description of where the times came from.
   const std::string& time_source() const { return time_source_; }
-  /// Folder of per-frame .label files next to the frames, or empty.
+  /// DIR/labels (per-frame .label files named like the frames) when it exists; always empty
+  /// for KITTI raw drives.
   const std::string& labels_dir() const { return labels_dir_; }
-  /// KITTI calibration folder (calib/ in the drive or the date folder above it), or empty.
+  /// The folder holding calib_imu_to_velo.txt: calib/ in the drive (or DIR) or the date
+  /// folder above it (the original KITTI layout), or empty when neither has it.
   const std::string& calib_dir() const { return calib_dir_; }
   /// The folder the frames live in.
   const std::string& frames_dir() const { return frames_dir_; }

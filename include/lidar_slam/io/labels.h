@@ -1,5 +1,6 @@
 #pragma once
-// SemanticKITTI-style per-point labels: one uint32 per point, the low 16 bits the class id.
+// SemanticKITTI-style per-point labels: one little-endian uint32 per point, the low 16 bits
+// the class id, the high 16 the instance id.
 #include <cstdint>
 #include <string>
 #include <vector>

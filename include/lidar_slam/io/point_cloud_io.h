@@ -12,15 +12,21 @@ namespace lidar_slam {
 /// KITTI .bin: float32 x y z reflectance per point, little endian. The size must be a
 /// multiple of 16 bytes.
 Scan read_kitti_bin(const std::string& path);
-/// PCD v0.5-0.7 through PCL: ascii, binary, binary_compressed; fields x y z, optional
-/// intensity, ring, time/t. Trailing bytes after the declared data are tolerated (the KITTI
-/// drive in shared/data has them); a file shorter than its header promises is an error.
+/// PCD v0.5-0.7: ascii, binary, binary_compressed; fields x y z (float), optional intensity
+/// (any type), ring (any integer type), time or t (float or double, seconds in the sweep).
+/// The header is checked against the file size first (a header promising more points than
+/// the file holds is an error at the byte where the data ends; absurd counts never reach an
+/// allocation); binary data is then read in one piece, ascii and binary_compressed by PCL.
+/// Trailing bytes after the declared data are tolerated (the KITTI drive in shared/data has
+/// them).
 Scan read_pcd(const std::string& path);
 /// Dispatches on the extension (.bin or .pcd).
 Scan read_scan(const std::string& path);
 
 void write_kitti_bin(const std::string& path, const std::vector<Point>& points);
-/// Binary PCD with fields x y z intensity ring time.
+/// Binary PCD with fields x y z intensity (float32), ring (int16, -1 = none), time (float32,
+/// NaN = none), so reading the file back returns every return (finite, not at the origin)
+/// unchanged.
 void write_pcd(const std::string& path, const std::vector<Point>& points);
 
 }  // namespace lidar_slam
