@@ -16,14 +16,15 @@ namespace {
 const std::string kDrive = std::string(LIDAR_SLAM_DATA_DIR) + "/kitti_2011_09_26_drive_0005";
 
 // Missing data fails the test instead of skipping it: a silent skip would hide a broken setup.
-void require_data() {
-  ASSERT_TRUE(std::filesystem::is_directory(kDrive + "/oxts/data"))
-      << kDrive << " is missing: run `cmake --build <build dir> --target data` "
-      << "(or bash ../shared/data/unpack.sh <build dir>/data)";
+::testing::AssertionResult data_present() {
+  if (std::filesystem::is_directory(kDrive + "/oxts/data")) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure()
+         << kDrive << " is missing: run `cmake --build <build dir> --target data` "
+         << "(or bash ../shared/data/unpack.sh <build dir>/data)";
 }
 
 TEST(KittiOxtsDrive, RecordsPathLengthAndAccuracyMatchSourceMd) {
-  require_data();
+  ASSERT_TRUE(data_present());
   const GpsLog log = read_gps_log(kDrive);
   EXPECT_EQ(log.format, "oxts");
   EXPECT_EQ(log.rows_read, 154u);
@@ -57,7 +58,7 @@ TEST(KittiOxtsDrive, RecordsPathLengthAndAccuracyMatchSourceMd) {
 }
 
 TEST(KittiOxtsDrive, ImuToVeloCalibration) {
-  require_data();
+  ASSERT_TRUE(data_present());
   const auto path = find_kitti_calib(kDrive, "calib_imu_to_velo.txt");
   ASSERT_TRUE(path.has_value());
   const Eigen::Isometry3d calib = read_kitti_rigid_calib(*path);
