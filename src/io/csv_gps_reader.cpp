@@ -84,6 +84,7 @@ class RowParser {
     throw_input_error(path_, static_cast<std::int64_t>(line_), message);
   }
   std::string_view field(int index) const { return csv_text::trim(fields_[index]); }
+  std::size_t line() const { return line_; }
 
   double number(int index, const char* column) const {
     const auto v = csv_text::parse_number(field(index));
@@ -116,6 +117,29 @@ class RowParser {
   const Fields& fields_;
 };
 
+// nullopt when the row says the receiver had no fix (quality 0 or "none"); its position
+// fields may then be empty.
+std::optional<GpsFix> parse_row(const RowParser& row, const std::array<int, kColumnCount>& at) {
+  GpsFix fix;
+  if (at[kFix] >= 0) {
+    const std::string raw = lower(row.field(at[kFix]));
+    if (csv_text::parse_integer(raw) == 0 || raw == "none") return std::nullopt;
+    if (const auto q = row.fix(at[kFix])) fix.fix = *q;
+  }
+  fix.line = row.line();
+  fix.stamp = row.time(at[kTime]);
+  fix.lat_deg = row.number(at[kLat], "lat");
+  fix.lon_deg = row.number(at[kLon], "lon");
+  fix.alt_m = row.number(at[kAlt], "alt");
+  if (std::fabs(fix.lat_deg) > 90.0 || std::fabs(fix.lon_deg) > 180.0) {
+    row.fail("lat/lon out of range");
+  }
+  if (at[kAccuracy] >= 0 && !row.field(at[kAccuracy]).empty()) {
+    fix.accuracy_m = row.number(at[kAccuracy], "accuracy");
+  }
+  return fix;
+}
+
 }  // namespace
 
 GpsLog read_gps_csv(const std::string& path, const GpsReadOptions& options) {
@@ -144,28 +168,11 @@ GpsLog read_gps_csv(const std::string& path, const GpsReadOptions& options) {
       row.fail("expected " + std::to_string(column_count) + " fields as in the header, found " +
                std::to_string(fields.size()));
     }
-    const auto& at = *index;
-    GpsFix fix;
-    fix.line = line.number;
-    fix.stamp = row.time(at[kTime]);
-    fix.lat_deg = row.number(at[kLat], "lat");
-    fix.lon_deg = row.number(at[kLon], "lon");
-    fix.alt_m = row.number(at[kAlt], "alt");
-    if (std::fabs(fix.lat_deg) > 90.0 || std::fabs(fix.lon_deg) > 180.0) {
-      row.fail("lat/lon out of range");
+    if (const auto fix = parse_row(row, *index)) {
+      candidates.push_back(*fix);
+    } else {
+      ++log.dropped[drop_reason::kNoFix];
     }
-    if (at[kFix] >= 0) {
-      if (const auto q = row.fix(at[kFix])) fix.fix = *q;
-      const std::string raw = lower(row.field(at[kFix]));
-      if (raw == "0" || raw == "none") {
-        ++log.dropped[drop_reason::kNoFix];  // quality 0: the receiver had no position
-        continue;
-      }
-    }
-    if (at[kAccuracy] >= 0 && !row.field(at[kAccuracy]).empty()) {
-      fix.accuracy_m = row.number(at[kAccuracy], "accuracy");
-    }
-    candidates.push_back(fix);
   }
   if (!index) throw_input_error(path, -1, "empty file: no header line naming the columns");
   accept_fixes(candidates, options, log);

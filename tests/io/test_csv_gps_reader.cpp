@@ -73,13 +73,14 @@ TEST(CsvGpsReader, BadNumberAndFieldCountAreErrorsWithLine) {
 TEST(CsvGpsReader, FixColumnDropsNoFixAndBelowMinFix) {
   const GpsLog log = read(
       "time,lat,lon,alt,fix\n"
-      "1,49,8,100,0\n"
+      "1,,,,0\n"  // no fix: the position may be empty
+      "1.5,49,8,100,none\n"
       "2,49,8,100,1\n"
       "3,49,8,100,float\n"
       "4,49,8,100,fixed\n",
       FixQuality::kRtkFloat);
   ASSERT_EQ(log.fixes.size(), 2u);
-  EXPECT_EQ(log.dropped.at(drop_reason::kNoFix), 1u);
+  EXPECT_EQ(log.dropped.at(drop_reason::kNoFix), 2u);
   EXPECT_EQ(log.dropped.at(drop_reason::kBelowMinFix), 1u);
   EXPECT_EQ(log.fixes[0].fix, FixQuality::kRtkFloat);
   EXPECT_EQ(log.fixes[1].fix, FixQuality::kRtkFixed);
