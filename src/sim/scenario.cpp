@@ -1,0 +1,278 @@
+#include "lidar_slam/sim/scenario.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <type_traits>
+
+#include "lidar_slam/common/error.h"
+#include "lidar_slam/io/time_parse.h"
+
+namespace lidar_slam::sim {
+namespace {
+
+// yaml-cpp marks are 0-based; editors count lines from 1.
+std::int64_t line_of(const YAML::Node& node) { return node.Mark().line + 1; }
+
+template <class T>
+const char* type_name() {
+  if constexpr (std::is_same_v<T, bool>) return "a boolean";
+  if constexpr (std::is_same_v<T, int>) return "an integer";
+  if constexpr (std::is_same_v<T, double>) return "a number";
+  return "a string";
+}
+
+/// Reads one YAML map into a struct through its visit function and rejects keys the struct
+/// does not list, so a misspelt key fails with its line instead of keeping a default.
+class Reader {
+ public:
+  Reader(const YAML::Node& map, std::string file, std::string prefix)
+      : map_(map), file_(std::move(file)), prefix_(std::move(prefix)) {}
+
+  template <class T>
+  void field(const char* key, T& value, const char* /*doc*/, double min = -1e300,
+             double max = 1e300) {
+    const YAML::Node node = take(key);
+    if (!node) return;
+    value = scalar<T>(node, prefix_ + key);
+    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
+      if (static_cast<double>(value) < min || static_cast<double>(value) > max) {
+        std::ostringstream msg;
+        msg << "'" << prefix_ << key << "' = " << value << " is out of range [" << min << ", "
+            << max << "]";
+        fail(node, msg.str());
+      }
+    }
+  }
+
+  void choice(const char* key, std::string& value, const char* doc,
+              const std::vector<std::string>& names) {
+    const YAML::Node node = take(key);
+    if (!node) return;
+    const std::string text = scalar<std::string>(node, prefix_ + key);
+    if (std::find(names.begin(), names.end(), text) == names.end()) {
+      fail(node, "'" + prefix_ + key + "' = '" + text + "' is not one of: " + doc);
+    }
+    value = text;
+  }
+
+  template <class S>
+  void section(const char* key, S& sub, const char* /*doc*/) {
+    const YAML::Node node = take(key);
+    if (!node || node.IsNull()) return;
+    read_map(node, prefix_ + key + ".", sub);
+  }
+
+  template <class S>
+  void list(const char* key, std::vector<S>& items, const char* /*doc*/) {
+    const YAML::Node node = take(key);
+    if (!node || node.IsNull()) return;
+    if (!node.IsSequence()) fail(node, "'" + prefix_ + key + "' must be a list");
+    items.clear();
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      S item;
+      read_map(node[i], prefix_ + key + "[" + std::to_string(i) + "].", item);
+      items.push_back(item);
+    }
+  }
+
+  void reject_unknown() const {
+    for (const auto& kv : map_) {
+      const std::string key = kv.first.as<std::string>();
+      if (!seen_.count(key)) fail(kv.first, "unknown key '" + prefix_ + key + "'");
+    }
+  }
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const {
+    throw_input_error(file_, line_of(node), message);
+  }
+
+ private:
+  YAML::Node take(const char* key) {
+    YAML::Node node = map_[key];
+    if (node) seen_.insert(key);
+    return node;
+  }
+
+  template <class S>
+  void read_map(const YAML::Node& node, const std::string& prefix, S& sub) const {
+    if (!node.IsMap()) {
+      fail(node, "'" + prefix.substr(0, prefix.size() - 1) + "' must be a map of keys");
+    }
+    Reader child(node, file_, prefix);
+    visit(child, sub);
+    child.reject_unknown();
+  }
+
+  template <class T>
+  T scalar(const YAML::Node& node, const std::string& name) const {
+    if (!node.IsScalar()) fail(node, "'" + name + "' must be " + type_name<T>());
+    try {
+      if constexpr (std::is_same_v<T, int>) {
+        // Strict: 2.5 is not an integer.
+        const std::string& text = node.Scalar();
+        long long parsed = 0;
+        auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), parsed);
+        if (ec != std::errc() || ptr != text.data() + text.size() || parsed < INT32_MIN ||
+            parsed > INT32_MAX) {
+          throw YAML::BadConversion(node.Mark());
+        }
+        return static_cast<int>(parsed);
+      } else {
+        return node.as<T>();
+      }
+    } catch (const YAML::BadConversion&) {
+      fail(node, "'" + name + "' must be " + type_name<T>() + ", got '" + node.Scalar() + "'");
+    }
+  }
+
+  YAML::Node map_;
+  std::string file_;
+  std::string prefix_;
+  std::set<std::string> seen_;
+};
+
+std::string render_number(double value) {
+  char buffer[64];
+  auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  std::string text(buffer, ptr);
+  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
+  return text;
+}
+
+std::string render(bool v) { return v ? "true" : "false"; }
+std::string render(int v) { return std::to_string(v); }
+std::string render(double v) { return render_number(v); }
+std::string render(const std::string& v) {
+  std::string out = "\"";
+  for (char c : v) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+/// Writes a struct as block YAML in visit order; list items start with "- ".
+class Writer {
+ public:
+  Writer(std::ostringstream& out, int indent, bool item = false)
+      : out_(out), indent_(indent), item_pending_(item) {}
+
+  template <class T>
+  void field(const char* key, const T& value, const char* doc, double = 0, double = 0) {
+    line(std::string(key) + ": " + render(value) + "  # " + doc);
+  }
+  void choice(const char* key, const std::string& value, const char* doc,
+              const std::vector<std::string>&) {
+    field(key, value, doc);
+  }
+  template <class S>
+  void section(const char* key, S& sub, const char* doc) {
+    line(std::string(key) + ":  # " + doc);
+    Writer child(out_, indent_ + 2);
+    visit(child, sub);
+  }
+  template <class S>
+  void list(const char* key, std::vector<S>& items, const char* doc) {
+    if (items.empty()) {
+      line(std::string(key) + ": []  # " + doc);
+      return;
+    }
+    line(std::string(key) + ":  # " + doc);
+    for (S& item : items) {
+      Writer child(out_, indent_ + 4, true);
+      visit(child, item);
+    }
+  }
+
+ private:
+  void line(const std::string& text) {
+    if (item_pending_) {
+      out_ << std::string(static_cast<std::size_t>(indent_ - 2), ' ') << "- ";
+      item_pending_ = false;
+    } else {
+      out_ << std::string(static_cast<std::size_t>(indent_), ' ');
+    }
+    out_ << text << "\n";
+  }
+
+  std::ostringstream& out_;
+  int indent_;
+  bool item_pending_;
+};
+
+void check_scenario(const Scenario& s, const std::string& name) {
+  auto fail = [&](const std::string& message) { throw_input_error(name, -1, message); };
+  if (s.path.waypoints.size() < 2) fail("path.waypoints needs at least two points");
+  if (!(s.sensor.min_range < s.sensor.max_range)) {
+    fail("sensor.min_range must be below sensor.max_range");
+  }
+  if (!parse_datetime_seconds(s.start_time)) {
+    fail("start_time '" + s.start_time + "' is not 'YYYY-MM-DD HH:MM:SS[.fff]'");
+  }
+  auto check_stretches = [&](const std::vector<StretchSpec>& list, const std::string& key) {
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      if (!(list[i].end > list[i].start)) {
+        fail("gps." + key + "[" + std::to_string(i) + "]: end must be after start");
+      }
+    }
+  };
+  check_stretches(s.gps.float_stretches, "float_stretches");
+  check_stretches(s.gps.lost_stretches, "lost_stretches");
+  for (std::size_t i = 0; i < s.objects.scatter.size(); ++i) {
+    const ScatterSpec& sc = s.objects.scatter[i];
+    if (!(sc.x1 > sc.x0 && sc.y1 > sc.y0)) {
+      fail("objects.scatter[" + std::to_string(i) + "]: need x1 > x0 and y1 > y0");
+    }
+    if (sc.size_max < sc.size_min) {
+      fail("objects.scatter[" + std::to_string(i) + "]: size_max below size_min");
+    }
+  }
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& yaml_text, const std::string& name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    throw_input_error(name, e.mark.line + 1, "YAML syntax error: " + e.msg);
+  }
+  Scenario scenario;
+  if (!root || root.IsNull() || !root.IsMap()) {
+    throw_input_error(name, root ? line_of(root) : 1, "a scenario must be a map of sections");
+  }
+  Reader reader(root, name, "");
+  visit(reader, scenario);
+  reader.reject_unknown();
+  check_scenario(scenario, name);
+  return scenario;
+}
+
+Scenario load_scenario(const std::string& path) {
+  std::ifstream in(path, std::ios::in | std::ios::binary);
+  if (!in) throw_input_error(path, -1, "cannot open scenario file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scenario(text.str(), path);
+}
+
+std::string dump_scenario(const Scenario& scenario) {
+  std::ostringstream out;
+  out << "# lidar_slam simulator scenario, resolved: every key with the value used.\n";
+  Writer writer(out, 0);
+  Scenario copy = scenario;
+  visit(writer, copy);
+  return out.str();
+}
+
+double start_epoch(const Scenario& scenario) {
+  return parse_datetime_seconds(scenario.start_time).value_or(0.0);
+}
+
+}  // namespace lidar_slam::sim

@@ -1,0 +1,32 @@
+#pragma once
+// Helpers shared by the simulator tests.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "lidar_slam/sim/scenario.h"
+
+namespace lidar_slam::sim::test {
+
+inline std::string scenario_path(const std::string& name) {
+  return std::string(LIDAR_SLAM_SOURCE_DIR) + "/data_samples/scenarios/" + name + ".yaml";
+}
+
+inline Scenario load_sample(const std::string& name) { return load_scenario(scenario_path(name)); }
+
+/// A fresh folder under the test temp dir (removed first if a previous run left it).
+inline std::string fresh_dir(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / ("sim_" + name);
+  std::filesystem::remove_all(dir);
+  return dir.string();
+}
+
+inline std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace lidar_slam::sim::test
