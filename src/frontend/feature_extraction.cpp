@@ -101,27 +101,37 @@ FeaturePoint make_feature_point(const RangeImage& image, int cell, double scan_p
 FeatureCloud voxel_filter(const FeatureCloud& cloud, double leaf) {
   if (leaf <= 0.0 || cloud.empty()) return cloud;
   const double inverse = 1.0 / leaf;
-  using Key = std::array<std::int64_t, 3>;  // (z, y, x): pcl::VoxelGrid's index order
-  std::vector<Key> keys(cloud.size());
+  // One sortable integer per point: voxel indices (z, y, x) offset to be non-negative and
+  // packed 21 bits each (pcl::VoxelGrid's order, z slowest), point index as tie-break.
+  // The grid is aligned to multiples of the leaf, as in PCL.
+  Eigen::Vector3d low = cloud.front().p.cast<double>();
+  for (const FeaturePoint& f : cloud) low = low.cwiseMin(f.p.cast<double>());
+  low = (low * inverse).array().floor().matrix();
+  struct Entry {
+    std::uint64_t key;
+    std::uint32_t index;
+    bool operator<(const Entry& o) const { return key != o.key ? key < o.key : index < o.index; }
+  };
+  constexpr std::int64_t kMask = (1 << 21) - 1;
+  std::vector<Entry> entries(cloud.size());
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const Eigen::Vector3f& p = cloud[i].p;
-    keys[i] = {static_cast<std::int64_t>(std::floor(p.z() * inverse)),
-               static_cast<std::int64_t>(std::floor(p.y() * inverse)),
-               static_cast<std::int64_t>(std::floor(p.x() * inverse))};
+    const Eigen::Vector3d q = (cloud[i].p.cast<double>() * inverse).array().floor().matrix() - low;
+    const auto ix = static_cast<std::int64_t>(q.x()) & kMask;
+    const auto iy = static_cast<std::int64_t>(q.y()) & kMask;
+    const auto iz = static_cast<std::int64_t>(q.z()) & kMask;
+    entries[i] = {static_cast<std::uint64_t>((iz << 42) | (iy << 21) | ix),
+                  static_cast<std::uint32_t>(i)};
   }
-  std::vector<std::size_t> order(cloud.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return keys[a] < keys[b]; });
+  std::sort(entries.begin(), entries.end());
   FeatureCloud out;
-  for (std::size_t begin = 0; begin < order.size();) {
+  for (std::size_t begin = 0; begin < entries.size();) {
     std::size_t end = begin + 1;
-    Eigen::Vector3d sum = cloud[order[begin]].p.cast<double>();
-    while (end < order.size() && keys[order[end]] == keys[order[begin]]) {
-      sum += cloud[order[end]].p.cast<double>();
+    Eigen::Vector3d sum = cloud[entries[begin].index].p.cast<double>();
+    while (end < entries.size() && entries[end].key == entries[begin].key) {
+      sum += cloud[entries[end].index].p.cast<double>();
       ++end;
     }
-    FeaturePoint f = cloud[order[begin]];
+    FeaturePoint f = cloud[entries[begin].index];
     f.p = (sum / static_cast<double>(end - begin)).cast<float>();
     out.push_back(f);
     begin = end;

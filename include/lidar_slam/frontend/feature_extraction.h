@@ -13,8 +13,8 @@ Features extract_features(const RangeImage& image, const SegmentedCloud& cloud,
                           const FeatureOptions& options, double scan_period);
 
 /// Voxel-grid downsampling: one point per occupied voxel at the centroid of its members,
-/// voxels in ascending (x, y, z) index order, like pcl::VoxelGrid but deterministic without
-/// PCL's point type. The row, column, time and flag of the first member are kept.
+/// voxels on a grid aligned to multiples of the leaf, in pcl::VoxelGrid's index order (z
+/// slowest, x fastest), without converting to PCL's point type. The row, column, time and flag of the first member are kept.
 FeatureCloud voxel_filter(const FeatureCloud& cloud, double leaf);
 
 /// The cell of a feature point, for turning range-image cells into FeaturePoints.
