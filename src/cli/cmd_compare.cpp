@@ -1,15 +1,123 @@
-#include "commands.h"
-
 #include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "commands.h"
+#include "lidar_slam/app/compare_job.h"
+#include "lidar_slam/common/error.h"
+#include "lidar_slam/config/config.h"
 
 namespace lidar_slam::cli {
+namespace {
+
+struct CompareArgs {
+  std::string config, methods = "lego,refined,gpf", frames;
+  std::string reference, align;
+  double first_metres = 0.0, clock_offset = 0.0, max_gap = 0.0, max_drift_pct = 0.0;
+  CLI::Option* options[5] = {};  // reference, align, first-metres, clock-offset, max-gap
+  CLI::Option* max_drift = nullptr;
+  CompareRequest request;
+};
+
+std::vector<std::string> split_methods(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+/// "A:B" (B exclusive), "A:" or ":B".
+void parse_frames(const std::string& text, CompareRequest& r) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) throw_usage_error("--frames must be A:B, A: or :B");
+  try {
+    const std::string a = text.substr(0, colon), b = text.substr(colon + 1);
+    std::size_t used = 0;
+    if (!a.empty()) {
+      r.first_frame = std::stoul(a, &used);
+      if (used != a.size()) throw std::invalid_argument(a);
+    }
+    if (!b.empty()) {
+      r.end_frame = std::stoul(b, &used);
+      if (used != b.size()) throw std::invalid_argument(b);
+    }
+  } catch (const std::logic_error&) {
+    throw_usage_error("--frames '" + text + "': A and B must be frame numbers");
+  }
+  if (r.end_frame <= r.first_frame) throw_usage_error("--frames A:B needs A < B");
+}
+
+std::string command_line(const CLI::App* sub) {
+  std::string line = "lidar_slam " + sub->get_name();
+  for (const CLI::Option* opt : sub->get_options()) {
+    if (opt->count() == 0 || opt->get_name() == "--help") continue;
+    line += " " + opt->get_name();
+    if (opt->get_type_size() != 0) {
+      for (const auto& v : opt->results()) line += " " + v;
+    }
+  }
+  return line;
+}
+
+}  // namespace
 
 Action add_compare_command(CLI::App& app) {
-  CLI::App* sub = app.add_subcommand("compare", "compare (not built yet)");
-  (void)sub;
-  return [] {
-    std::cerr << "lidar_slam compare: not implemented yet\n";
-    return 1;
+  auto a = std::make_shared<CompareArgs>();
+  CompareRequest& r = a->request;
+  CLI::App* sub = app.add_subcommand(
+      "compare", "run every ground extractor on a sequence and tabulate their drift");
+  sub->add_option("--config", a->config, "config YAML shared by every run")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--input", r.input, "sequence folder")->required()->check(CLI::ExistingDirectory);
+  sub->add_option("--times", r.times_file, "explicit frame times")->check(CLI::ExistingFile);
+  auto* gps = sub->add_option("--gps", r.reference.gps,
+                              "GPS log: KITTI OXTS folder (or drive), NMEA or CSV file");
+  auto* gt = sub->add_option("--gt-poses", r.reference.gt_poses, "ground-truth poses (TUM/KITTI)");
+  gps->excludes(gt);
+  sub->add_option("--methods", a->methods, "comma-separated: lego,refined,gpf");
+  sub->add_option("--out", r.out_dir, "results folder (OUT/<method>/ per run)")->required();
+  sub->add_option("--frames", a->frames, "A:B, frames A to B-1 of the sequence");
+  a->options[0] = sub->add_option("--reference", a->reference, "OXTS: ins (velocities) | gps")
+                      ->check(CLI::IsMember({"ins", "gps"}));
+  a->options[1] = sub->add_option("--align", a->align, "auto | origin | first-metres | se3 | sim3")
+                      ->check(CLI::IsMember({"auto", "origin", "first-metres", "se3", "sim3"}));
+  a->options[2] = sub->add_option("--first-metres", a->first_metres,
+                                  "path length fitted by first-metres alignment (m)");
+  a->options[3] =
+      sub->add_option("--clock-offset", a->clock_offset, "added to trajectory times (s)");
+  a->options[4] =
+      sub->add_option("--max-gap", a->max_gap, "reject frames between fixes farther apart (s)");
+  a->max_drift = sub->add_option("--max-drift-pct", a->max_drift_pct,
+                                 "gate: a drift above this % is a regression (exit 3)");
+  sub->add_option("--baseline", r.baseline, "gate: baseline YAML of expected drift %")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--sequence", r.sequence, "baseline section (default: the input's folder name)");
+  sub->add_flag("--force", r.force, "write into existing run folders");
+  sub->add_flag("--quiet", r.quiet, "no progress bars");
+  return [a, sub] {
+    CompareRequest& req = a->request;
+    if (req.reference.gps.empty() && req.reference.gt_poses.empty()) {
+      throw_usage_error("compare needs a reference: --gps LOG or --gt-poses FILE");
+    }
+    req.methods = split_methods(a->methods);
+    if (!a->frames.empty()) parse_frames(a->frames, req);
+    Config config = load_config(a->config);
+    EvalOverrides o;
+    if (*a->options[0]) o.reference = a->reference;
+    if (*a->options[1]) o.align = a->align;
+    if (*a->options[2]) o.first_metres = a->first_metres;
+    if (*a->options[3]) o.clock_offset_s = a->clock_offset;
+    if (*a->options[4]) o.max_gap_s = a->max_gap;
+    apply_eval_overrides(config, o);
+    if (*a->max_drift) req.max_drift_pct = a->max_drift_pct;
+    req.config_file = a->config;
+    req.command_line = command_line(sub);
+    const CompareOutcome outcome = run_compare(config, req);
+    std::cout << outcome.summary;
+    return outcome.gate.passed() ? exit_code::kOk : exit_code::kRegression;
   };
 }
 

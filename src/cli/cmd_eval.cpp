@@ -1,15 +1,98 @@
-#include "commands.h"
-
 #include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "lidar_slam/app/eval_job.h"
+#include "lidar_slam/common/error.h"
+#include "lidar_slam/config/config.h"
 
 namespace lidar_slam::cli {
+namespace {
+
+struct EvalArgs {
+  std::string config;
+  std::string reference, align;
+  double first_metres = 0.0, clock_offset = 0.0, max_gap = 0.0, rpe_delta = 0.0;
+  double max_drift_pct = 0.0;
+  CLI::Option* options[6] = {};  // reference, align, first-metres, clock-offset, max-gap, rpe
+  CLI::Option* max_drift = nullptr;
+  EvalRequest request;
+};
+
+/// The options as typed, for the report (CLI11 keeps no raw argv for a subcommand).
+std::string command_line(const CLI::App* sub) {
+  std::string line = "lidar_slam " + sub->get_name();
+  for (const CLI::Option* opt : sub->get_options()) {
+    if (opt->count() == 0 || opt->get_name() == "--help") continue;
+    line += " " + opt->get_name();
+    if (opt->get_type_size() != 0) {
+      for (const auto& v : opt->results()) line += " " + v;
+    }
+  }
+  return line;
+}
+
+}  // namespace
 
 Action add_eval_command(CLI::App& app) {
-  CLI::App* sub = app.add_subcommand("eval", "eval (not built yet)");
-  (void)sub;
-  return [] {
-    std::cerr << "lidar_slam eval: not implemented yet\n";
-    return 1;
+  auto a = std::make_shared<EvalArgs>();
+  EvalRequest& r = a->request;
+  CLI::App* sub =
+      app.add_subcommand("eval", "score a trajectory against a GPS log or ground-truth poses");
+  sub->add_option("--config", a->config, "config YAML (eval section, lever arm, mount)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--trajectory", r.trajectory, "trajectory: TUM or KITTI poses")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--times", r.times, "frame times for a KITTI pose file")
+      ->check(CLI::ExistingFile);
+  auto* gps = sub->add_option("--gps", r.reference.gps,
+                              "GPS log: KITTI OXTS folder (or drive), NMEA or CSV file");
+  auto* gt = sub->add_option("--gt-poses", r.reference.gt_poses, "ground-truth poses (TUM/KITTI)");
+  gps->excludes(gt);
+  sub->add_option("--gt-times", r.reference.gt_times, "times for a KITTI ground-truth file");
+  a->options[0] = sub->add_option("--reference", a->reference, "OXTS: ins (velocities) | gps")
+                      ->check(CLI::IsMember({"ins", "gps"}));
+  a->options[1] = sub->add_option("--align", a->align, "auto | origin | first-metres | se3 | sim3")
+                      ->check(CLI::IsMember({"auto", "origin", "first-metres", "se3", "sim3"}));
+  a->options[2] = sub->add_option("--first-metres", a->first_metres,
+                                  "path length fitted by first-metres alignment (m)");
+  a->options[3] =
+      sub->add_option("--clock-offset", a->clock_offset, "added to trajectory times (s)");
+  a->options[4] =
+      sub->add_option("--max-gap", a->max_gap, "reject frames between fixes farther apart (s)");
+  a->options[5] = sub->add_option("--rpe-delta", a->rpe_delta, "RPE segment length (m)");
+  sub->add_flag("--estimate-clock-offset", r.estimate_clock_offset,
+                "search the clock offset minimising the ATE, around --clock-offset");
+  sub->add_option("--clock-search-range", r.clock_search.range_s,
+                  "half-width of that search (s, default 1)");
+  a->max_drift = sub->add_option("--max-drift-pct", a->max_drift_pct,
+                                 "gate: a drift above this % is a regression (exit 3)");
+  sub->add_option("--baseline", r.baseline, "gate: baseline YAML of expected drift %")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--method", r.method, "name of the trajectory in tables and the baseline");
+  sub->add_option("--sequence", r.sequence, "baseline section (when it holds several)");
+  sub->add_option("--out", r.out_dir, "results folder");
+  return [a, sub] {
+    EvalRequest& req = a->request;
+    if (req.reference.gps.empty() && req.reference.gt_poses.empty()) {
+      throw_usage_error("eval needs a reference: --gps LOG or --gt-poses FILE");
+    }
+    Config config = a->config.empty() ? Config{} : load_config(a->config);
+    EvalOverrides o;
+    if (*a->options[0]) o.reference = a->reference;
+    if (*a->options[1]) o.align = a->align;
+    if (*a->options[2]) o.first_metres = a->first_metres;
+    if (*a->options[3]) o.clock_offset_s = a->clock_offset;
+    if (*a->options[4]) o.max_gap_s = a->max_gap;
+    if (*a->options[5]) o.rpe_delta_m = a->rpe_delta;
+    apply_eval_overrides(config, o);
+    if (*a->max_drift) req.max_drift_pct = a->max_drift_pct;
+    req.config_file = a->config;
+    req.command_line = command_line(sub);
+    const EvalOutcome outcome = run_eval(config, req);
+    std::cout << outcome.summary;
+    return outcome.gate.passed() ? exit_code::kOk : exit_code::kRegression;
   };
 }
 

@@ -1,0 +1,54 @@
+#pragma once
+// `lidar_slam compare`: run the pipeline once per ground extractor with the same config,
+// score every run against the same reference with the same alignment, and write the drift
+// table, the plots and report.md.
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lidar_slam/app/eval_job.h"
+#include "lidar_slam/app/run_job.h"
+#include "lidar_slam/eval/drift_table.h"
+
+namespace lidar_slam {
+
+struct CompareRequest {
+  std::string input;  ///< sequence folder
+  std::string times_file;
+  ReferenceRequest reference;
+  std::vector<std::string> methods{"lego", "refined", "gpf"};
+  std::string out_dir;  ///< OUT/<method>/ per run, tables and plots in OUT/
+  std::size_t first_frame = 0;
+  std::size_t end_frame = std::numeric_limits<std::size_t>::max();
+  std::optional<double> max_drift_pct;
+  std::string baseline;
+  std::string sequence;  ///< baseline section; default: the input folder's name
+  bool force = false;
+  bool quiet = false;
+  std::string config_file;
+  std::string command_line;
+};
+
+struct MethodRun {
+  std::string method;
+  double hz = 0.0;
+  std::size_t frames = 0;
+  EvalResult result;
+};
+
+struct CompareOutcome {
+  std::vector<MethodRun> runs;
+  std::vector<DriftRow> rows;
+  GateResult gate;
+  std::string sequence;
+  std::string summary;
+};
+
+CompareOutcome run_compare(const Config& config, const CompareRequest& request);
+
+/// "demo" for /runs/demo/ : the name a baseline section is looked up by.
+std::string sequence_name(const std::string& input);
+
+}  // namespace lidar_slam

@@ -1,0 +1,143 @@
+#include "lidar_slam/app/compare_job.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "lidar_slam/common/error.h"
+#include "lidar_slam/eval/result_json.h"
+
+namespace lidar_slam {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string fixed(double v, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, v);
+  return buffer;
+}
+
+std::string frames_text(const CompareRequest& r) {
+  if (r.first_frame == 0 && r.end_frame == std::numeric_limits<std::size_t>::max()) return "all";
+  return std::to_string(r.first_frame) + ":" +
+         (r.end_frame == std::numeric_limits<std::size_t>::max() ? std::string()
+                                                                 : std::to_string(r.end_frame));
+}
+
+void check_methods(const std::vector<std::string>& methods) {
+  if (methods.empty()) throw_usage_error("--methods needs at least one method");
+  std::set<std::string> seen;
+  for (const auto& m : methods) {
+    if (m != "lego" && m != "refined" && m != "gpf") {
+      throw_usage_error("method '" + m + "' is not one of lego, refined, gpf");
+    }
+    if (!seen.insert(m).second) throw_usage_error("method '" + m + "' is listed twice");
+  }
+}
+
+}  // namespace
+
+std::string sequence_name(const std::string& input) {
+  fs::path p = fs::path(input).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  return p.filename().string();
+}
+
+CompareOutcome run_compare(const Config& config, const CompareRequest& request) {
+  if (request.input.empty()) throw_usage_error("--input SEQ is required");
+  if (request.out_dir.empty()) throw_usage_error("--out DIR is required");
+  check_methods(request.methods);
+  EvalSettings settings = eval_settings(config);
+  ReferenceRequest ref_request = request.reference;
+  ref_request.calib_search.push_back(request.input);
+  const Reference reference = load_reference(config, ref_request, settings);
+  // Fail on a bad baseline before the expensive runs, not after.
+  std::optional<Baseline> baseline;
+  if (!request.baseline.empty()) baseline = load_baseline(request.baseline);
+
+  CompareOutcome out;
+  out.sequence = request.sequence.empty() ? sequence_name(request.input) : request.sequence;
+  std::ostringstream summary;
+  for (const std::string& method : request.methods) {
+    RunRequest run;
+    run.input = request.input;
+    run.out_dir = (fs::path(request.out_dir) / method).string();
+    run.ground_method = method;
+    run.times_file = request.times_file;
+    run.first_frame = request.first_frame;
+    run.end_frame = request.end_frame;
+    run.force = request.force;
+    run.quiet = request.quiet;
+    run.command_line = request.command_line;
+    const RunSummary s = run_slam(config, run);
+    MethodRun m;
+    m.method = method;
+    m.hz = s.hz;
+    m.frames = s.frames;
+    m.result = evaluate(s.trajectory, reference, settings);
+    out.runs.push_back(std::move(m));
+  }
+
+  std::vector<MethodDrift> drifts;
+  std::vector<NamedResult> named;
+  for (const MethodRun& m : out.runs) {
+    out.rows.push_back(make_drift_row(m.method, m.result, m.hz));
+    drifts.push_back({m.method, m.result.drift.drift_pct});
+    named.push_back({m.method, &m.result});
+  }
+  out.gate = check_drift(drifts, request.max_drift_pct, baseline ? &*baseline : nullptr,
+                         baseline ? out.sequence : std::string());
+
+  const fs::path dir(request.out_dir);
+  const std::string title = "compare: " + out.sequence;
+  for (const NamedResult& nr : named) {
+    const GateResult own =
+        check_drift({{nr.method, nr.result->drift.drift_pct}}, request.max_drift_pct,
+                    baseline ? &*baseline : nullptr, baseline ? out.sequence : std::string());
+    write_result_files((dir / nr.method).string(), nr, own, title + " / " + nr.method);
+  }
+  write_text_file((dir / "table.md").string(), drift_table_markdown(out.rows, true));
+  write_text_file((dir / "table.csv").string(), drift_table_csv(out.rows, true));
+  write_text_file((dir / "table.json").string(), drift_table_json(out.rows, true));
+  write_text_file((dir / "trajectories.svg").string(), trajectories_svg(named, title));
+  write_text_file((dir / "error_over_distance.svg").string(),
+                  error_over_distance_svg(named, title));
+
+  ReportContext ctx;
+  ctx.title = title;
+  ctx.command_line = request.command_line;
+  std::string methods;
+  for (const auto& m : request.methods) methods += (methods.empty() ? "" : ", ") + m;
+  ctx.settings = {{"input", request.input},
+                  {"frames", frames_text(request)},
+                  {"config", request.config_file.empty() ? "defaults" : request.config_file},
+                  {"methods (ground.method per run, everything else shared)", methods},
+                  {"reference", reference.kind + " from " + reference.file},
+                  {"eval.align", config.eval.align},
+                  {"eval.first_metres", fixed(config.eval.first_metres, 1) + " m"},
+                  {"eval.max_gap_s", fixed(config.eval.max_gap_s, 3) + " s"},
+                  {"eval.clock_offset_s", fixed(config.eval.clock_offset_s, 4) + " s"}};
+  ctx.files = {{"table.md", "the drift table with rates (Hz, wall clock)"},
+               {"table.csv", "the same, CSV"},
+               {"table.json", "the same, JSON"},
+               {"trajectories.svg", "top view: reference and every method, start and end marked"},
+               {"error_over_distance.svg", "position error of every method over distance"}};
+  for (const auto& m : request.methods) {
+    ctx.files.emplace_back(m + "/result.json", "metrics of " + m + " (per-frame errors in " + m +
+                                                   "/errors.csv, the run's files beside them)");
+  }
+  write_text_file((dir / "report.md").string(),
+                  compare_report_markdown(named, out.rows, out.gate, ctx));
+
+  summary << drift_table_markdown(out.rows, true) << "\n";
+  for (const MethodRun& m : out.runs) summary << summarize(m.method, m.result);
+  summary << summarize_gate(out.gate) << "wrote " << request.out_dir
+          << "/{table.md, table.csv, table.json, trajectories.svg, error_over_distance.svg, "
+             "report.md}\n";
+  out.summary = summary.str();
+  return out;
+}
+
+}  // namespace lidar_slam
