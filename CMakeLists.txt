@@ -146,10 +146,13 @@ endif()
 
 if(LIDAR_SLAM_FUZZ)
   file(GLOB fuzz_sources CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/tests/fuzz/*.cpp")
+  # Every parser lives in io/ or config/, so the targets link ls_io only: a half-finished
+  # back end or app layer never blocks fuzzing the readers.
   foreach(src ${fuzz_sources})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
+    target_compile_options(${name} PRIVATE ${LIDAR_SLAM_WARNINGS})
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
-    target_link_libraries(${name} PRIVATE ls_app)
+    target_link_libraries(${name} PRIVATE ls_io)
   endforeach()
 endif()

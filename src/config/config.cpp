@@ -72,6 +72,8 @@ class YamlReader {
 
   void reject_unknown() const {
     for (const auto& kv : map_) {
+      // A flow map or list used as a key ("{a: 1}: 2") has no name to compare or print.
+      if (!kv.first.IsScalar()) fail(kv.first, "keys in '" + prefix_ + "' must be plain names");
       const std::string key = kv.first.as<std::string>();
       if (!seen_.count(key)) fail(kv.first, "unknown key '" + prefix_ + key + "'");
     }

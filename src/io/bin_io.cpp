@@ -38,6 +38,8 @@ Scan read_kitti_bin(const std::string& path) {
                                     " of 16 bytes): the file size " + std::to_string(bytes) +
                                     " is not a multiple of 16 (float32 x y z reflectance)");
   }
+  detail::check_scan_size(path, -1, bytes / kRecordBytes, bytes,
+                          "the file size " + std::to_string(bytes));
   const std::vector<float> values = read_all_floats(path, bytes);
   Scan scan;
   scan.path = path;

@@ -5,6 +5,7 @@
 #include <system_error>
 
 #include "lidar_slam/common/error.h"
+#include "point_cloud_io_detail.h"
 
 namespace lidar_slam {
 
@@ -31,6 +32,8 @@ std::vector<std::uint32_t> read_labels(const std::string& path) {
                                 "incomplete label: the file size " + std::to_string(bytes) +
                                     " is not a multiple of 4 (one uint32 per point)");
   }
+  detail::check_scan_size(path, -1, bytes / sizeof(std::uint32_t), bytes,
+                          "the file size " + std::to_string(bytes));
   std::vector<std::uint32_t> labels(bytes / sizeof(std::uint32_t));
   std::ifstream in(path, std::ios::binary);
   const auto wanted = static_cast<std::streamsize>(bytes);

@@ -188,6 +188,8 @@ Point point_at(const ScanFields& f, const std::uint8_t* at, std::size_t i,
 
 Scan read_pcd(const std::string& path) {
   const detail::PcdLayout layout = detail::check_pcd_layout(path);
+  detail::check_scan_size(path, layout.data_line, layout.points, layout.points * layout.point_step,
+                          "the header promises");
   const pcl::PCLPointCloud2 blob = read_blob(path, layout);
   const ScanFields fields = scan_fields(blob, path);
   const std::size_t n = std::size_t{blob.width} * blob.height;

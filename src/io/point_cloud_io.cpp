@@ -39,6 +39,16 @@ std::uint64_t file_size_or_throw(const std::string& path) {
   return static_cast<std::uint64_t>(size);
 }
 
+void check_scan_size(const std::string& path, std::int64_t line, std::uint64_t points,
+                     std::uint64_t bytes, const std::string& what) {
+  if (points <= kMaxScanPoints && bytes <= kMaxScanBytes) return;
+  throw_input_error(path, line,
+                    what + ": " + std::to_string(points) + " points in " + std::to_string(bytes) +
+                        " bytes, more than a scan can hold (" + std::to_string(kMaxScanPoints) +
+                        " points, " + std::to_string(kMaxScanBytes) +
+                        " bytes): a corrupt file or not a single scan");
+}
+
 std::string lower_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),

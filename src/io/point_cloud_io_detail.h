@@ -12,6 +12,16 @@ namespace lidar_slam::detail {
 /// write such points for missing returns).
 void add_return(Scan& scan, const Point& p);
 
+/// 64 times the densest sweep of common LiDARs (128 beams x 2048 columns = 0.26 M points):
+/// beyond this a file is corrupt or not a single scan, and no buffer may be sized from it.
+constexpr std::uint64_t kMaxScanPoints = std::uint64_t{1} << 24;
+constexpr std::uint64_t kMaxScanBytes = std::uint64_t{1} << 30;
+
+/// An input error at `line` of path (-1: the whole file) when a scan would hold more than
+/// kMaxScanPoints points or kMaxScanBytes bytes; what names where the figures come from.
+void check_scan_size(const std::string& path, std::int64_t line, std::uint64_t points,
+                     std::uint64_t bytes, const std::string& what);
+
 /// Size in bytes of a regular file; an input error when it is missing or not a file.
 std::uint64_t file_size_or_throw(const std::string& path);
 

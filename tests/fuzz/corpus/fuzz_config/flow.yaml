@@ -1,0 +1,1 @@
+{ground: {method: gpf}, odometry: null}

@@ -1,0 +1,15 @@
+# Velodyne HDL-32E, 32 beams -30.67..+10.67 deg (1.333 deg steps), 10 Hz.
+sensor:
+  name: HDL-32E
+  rows: 32
+  columns: 1800
+  elevation_bottom_deg: -30.67
+  elevation_resolution_deg: 1.3333
+  min_range: 1.0
+  max_range: 100.0
+  scan_period: 0.1
+ground:
+  method: refined
+  lego: {ground_scan_index: 20, sensor_mount_angle_deg: 0.0, slope_threshold_deg: 10.0}
+  refined: {seed_row_fraction: 0.25, angle_threshold_deg: 10.0, min_cluster_size: 100}
+  gpf: {sensor_height: 1.5}
