@@ -1,15 +1,91 @@
-#include "commands.h"
-
 #include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "lidar_slam/app/ground_job.h"
+#include "lidar_slam/app/progress.h"
+#include "lidar_slam/common/error.h"
+#include "lidar_slam/config/config.h"
 
 namespace lidar_slam::cli {
+namespace {
+
+struct GroundArgs {
+  std::string config;
+  std::string methods = "lego,refined,gpf";
+  std::string frames;
+  std::size_t frame = 0;
+  CLI::Option* frame_option = nullptr;
+  bool quiet = false;
+  GroundRequest request;
+};
+
+/// "A:B" (B exclusive, either side may be empty) into the request.
+void parse_frames(const std::string& text, GroundRequest& request) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) throw_usage_error("--frames wants A:B, got '" + text + "'");
+  try {
+    const std::string a = text.substr(0, colon);
+    const std::string b = text.substr(colon + 1);
+    std::size_t used = 0;
+    if (!a.empty()) {
+      request.first_frame = std::stoul(a, &used);
+      if (used != a.size()) throw std::invalid_argument(a);
+    }
+    if (!b.empty()) {
+      request.end_frame = std::stoul(b, &used);
+      if (used != b.size()) throw std::invalid_argument(b);
+    }
+  } catch (const std::logic_error&) {
+    throw_usage_error("--frames wants A:B with frame numbers, got '" + text + "'");
+  }
+}
+
+}  // namespace
 
 Action add_ground_command(CLI::App& app) {
-  CLI::App* sub = app.add_subcommand("ground", "ground (not built yet)");
-  (void)sub;
-  return [] {
-    std::cerr << "lidar_slam ground: not implemented yet\n";
-    return 1;
+  auto a = std::make_shared<GroundArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "ground", "compare ground extractors on a sequence: scores, tables, PLY and PNG views");
+  sub->add_option("--config", a->config, "config YAML (sensor and ground sections)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--input", a->request.input,
+                  "sequence folder (KITTI drive, .bin/.pcd folder, "
+                  "simulator output)")
+      ->required();
+  sub->add_option("--labels", a->request.labels_dir,
+                  "folder of per-frame .label files (default: the sequence's labels/)")
+      ->check(CLI::ExistingDirectory);
+  sub->add_option("--methods", a->methods, "comma-separated: lego,refined,gpf");
+  a->frame_option =
+      sub->add_option("--frame", a->frame, "frame drawn as PLY and PNG (default: first scored)");
+  sub->add_option("--frames", a->frames, "frames A:B to score (B exclusive)");
+  sub->add_option("--out", a->request.out_dir, "results folder")->required();
+  sub->add_flag("--quiet", a->quiet, "no progress bar");
+  return [a] {
+    GroundRequest& request = a->request;
+    request.methods = parse_ground_methods(a->methods);
+    if (!a->frames.empty()) parse_frames(a->frames, request);
+    if (a->frame_option->count() > 0) request.view_frame = a->frame;
+    const Config config = load_config(a->config);
+    std::unique_ptr<ProgressBar> bar;
+    std::size_t total = 0;
+    request.progress = [&](std::size_t done, std::size_t of) {
+      if (!bar) bar = std::make_unique<ProgressBar>(a->quiet ? nullptr : &std::cerr, of);
+      total = of;
+      bar->update(done);
+    };
+    const GroundSummary summary = run_ground_job(config, request);
+    if (bar) bar->finish(total);
+    std::cout << (summary.labelled ? "Ground class against labels" : "Ground geometry (no labels)")
+              << ", " << summary.frames.size() / std::max<std::size_t>(1, summary.methods.size())
+              << " frames:\n\n"
+              << ground_table_markdown(summary.methods) << "\nwritten to " << request.out_dir
+              << ":";
+    for (const std::string& f : summary.files) std::cout << " " << f;
+    std::cout << "\n";
+    return exit_code::kOk;
   };
 }
 

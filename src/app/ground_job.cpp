@@ -1,0 +1,144 @@
+#include "lidar_slam/app/ground_job.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "lidar_slam/common/error.h"
+#include "lidar_slam/frontend/ground_extractor.h"
+#include "lidar_slam/frontend/range_image.h"
+#include "lidar_slam/io/frame_source.h"
+#include "lidar_slam/io/labels.h"
+#include "lidar_slam/report/ground_metrics.h"
+#include "lidar_slam/report/ground_views.h"
+
+namespace lidar_slam {
+namespace {
+
+namespace fs = std::filesystem;
+
+void write_file(const fs::path& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw_input_error(path.string(), -1, "cannot open for writing");
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!out) throw_input_error(path.string(), -1, "write failed");
+}
+
+/// The labels of one frame, checked against its points. Readers drop NaN and origin points,
+/// after which per-point labels can no longer be matched: that is an input error.
+std::vector<std::uint32_t> frame_labels(const std::string& labels_dir, const std::string& frame,
+                                        const Scan& scan) {
+  const fs::path path = fs::path(labels_dir) / (fs::path(frame).stem().string() + ".label");
+  if (!fs::exists(path)) throw_input_error(path.string(), -1, "no label file for this frame");
+  std::vector<std::uint32_t> labels = read_labels(path.string());
+  if (labels.size() != scan.points.size()) {
+    const std::size_t dropped = scan.dropped_nonfinite + scan.dropped_origin;
+    throw_input_error(path.string(), -1,
+                      std::to_string(labels.size()) + " labels for " +
+                          std::to_string(scan.points.size()) + " points of " + frame +
+                          (dropped ? " (the reader dropped " + std::to_string(dropped) +
+                                         " NaN/origin points, so labels cannot be matched)"
+                                   : ""));
+  }
+  return labels;
+}
+
+}  // namespace
+
+std::vector<std::string> parse_ground_methods(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream in(list);
+  std::string name;
+  while (std::getline(in, name, ',')) {
+    if (name != "lego" && name != "refined" && name != "gpf") {
+      throw_usage_error("--methods: '" + name + "' is not one of lego, refined, gpf");
+    }
+    if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+  }
+  if (out.empty()) throw_usage_error("--methods: no method given");
+  return out;
+}
+
+GroundSummary run_ground_job(const Config& config, const GroundRequest& request) {
+  if (request.methods.empty()) throw_usage_error("no ground method to run");
+  FrameSourceOptions source_options;
+  source_options.scan_period = config.sensor.scan_period;
+  const FrameSource source = FrameSource::open(request.input, source_options);
+  if (source.size() == 0) throw_input_error(request.input, -1, "no frames in the sequence");
+  const std::size_t first = request.first_frame;
+  const std::size_t end = std::min(request.end_frame, source.size());
+  if (first >= end) {
+    throw_usage_error("--frames selects no frame (the sequence has " +
+                      std::to_string(source.size()) + ")");
+  }
+  GroundSummary summary;
+  summary.view_frame = request.view_frame.value_or(first);
+  if (summary.view_frame < first || summary.view_frame >= end) {
+    throw_usage_error("--frame " + std::to_string(summary.view_frame) +
+                      " is outside the scored frames " + std::to_string(first) + ":" +
+                      std::to_string(end));
+  }
+  const std::string labels_dir =
+      request.labels_dir.empty() ? source.labels_dir() : request.labels_dir;
+  summary.labelled = !labels_dir.empty();
+  if (summary.labelled && !fs::is_directory(labels_dir)) {
+    throw_input_error(labels_dir, -1, "labels folder not found");
+  }
+
+  std::vector<std::unique_ptr<GroundExtractor>> extractors;
+  for (const std::string& method : request.methods) {
+    extractors.push_back(make_ground_extractor(method, config.ground, config.sensor));
+  }
+  const fs::path out_dir(request.out_dir);
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw_input_error(request.out_dir, -1, "cannot create the folder: " + ec.message());
+
+  for (std::size_t i = first; i < end; ++i) {
+    const Scan scan = source.read(i);
+    const std::vector<std::uint32_t> labels =
+        summary.labelled ? frame_labels(labels_dir, source.paths()[i], scan)
+                         : std::vector<std::uint32_t>{};
+    const RangeImage image = project_scan(scan, config.sensor);
+    for (const auto& extractor : extractors) {
+      const auto start = std::chrono::steady_clock::now();
+      const GroundLabels ground = extractor->extract(image);
+      FrameGroundScore score;
+      score.milliseconds =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
+      score.frame = i;
+      score.method = extractor->name();
+      score.labelled = summary.labelled;
+      if (summary.labelled) score.label = score_against_labels(image, ground, labels);
+      score.geometry = score_geometry(image, ground);
+      summary.frames.push_back(score);
+      if (i == summary.view_frame) {
+        const std::vector<CellClass> classes = classify_cells(image, ground, labels);
+        const std::string ply = "ground_" + score.method + ".ply";
+        const std::string png = "range_image_" + score.method + ".png";
+        write_file(out_dir / ply, ground_ply(image, classes));
+        // Tall enough rows that a 16-beam image is still readable.
+        write_file(out_dir / png, range_image_png(image, classes, std::max(2, 256 / image.rows)));
+        summary.files.push_back(ply);
+        summary.files.push_back(png);
+      }
+    }
+    if (request.progress) request.progress(i - first + 1, end - first);
+  }
+
+  summary.methods = summarize_ground(summary.frames);
+  write_file(out_dir / "table.md", ground_table_markdown(summary.methods));
+  write_file(out_dir / "table.csv", ground_table_csv(summary.methods));
+  write_file(out_dir / "table.json", ground_table_json(summary.methods, summary.frames));
+  write_file(out_dir / "frames.csv", ground_frames_csv(summary.frames));
+  for (const char* name : {"table.md", "table.csv", "table.json", "frames.csv"}) {
+    summary.files.push_back(name);
+  }
+  return summary;
+}
+
+}  // namespace lidar_slam
