@@ -108,6 +108,17 @@ Terrain::Terrain(const TerrainSpec& spec, const Path& path, double margin) {
         }
       }
     }
+    constexpr int kRatio = kSuper / kBlock;
+    nsx_ = (nbx_ - 1) / kRatio + 1;
+    nsy_ = (nby_ - 1) / kRatio + 1;
+    super_max_.assign(static_cast<std::size_t>(nsx_) * nsy_,
+                      -std::numeric_limits<float>::infinity());
+    for (int bj = 0; bj < nby_; ++bj) {
+      for (int bi = 0; bi < nbx_; ++bi) {
+        float& slot = super_max_[static_cast<std::size_t>(bj / kRatio) * nsx_ + bi / kRatio];
+        slot = std::max(slot, block_max_[static_cast<std::size_t>(bj) * nbx_ + bi]);
+      }
+    }
   } else {
     min_h_ = max_h_ = base_;
   }
@@ -228,35 +239,57 @@ double Terrain::intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d, do
   if (std::min(z_at(t_lo), z_at(t_hi)) > max_h_) return -1.0;
 
   // Exit parameter of the ray from the integer interval [k, k + size) along one axis.
-  auto exit_t = [](double g0, double gd, int k, int size) {
-    if (gd > 0.0) return (k + size - g0) / gd;
-    if (gd < 0.0) return (k - g0) / gd;
-    return std::numeric_limits<double>::infinity();
+  const double inv_x = gdx != 0.0 ? 1.0 / gdx : 0.0, inv_y = gdy != 0.0 ? 1.0 / gdy : 0.0;
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  auto exit_x = [&](int k, int size) {
+    return gdx > 0.0 ? (k + size - gx0) * inv_x : gdx < 0.0 ? (k - gx0) * inv_x : kNever;
+  };
+  auto exit_y = [&](int k, int size) {
+    return gdy > 0.0 ? (k + size - gy0) * inv_y : gdy < 0.0 ? (k - gy0) * inv_y : kNever;
   };
   constexpr double kNudge = 1e-9;  // metres; moves t across a cell border
+  const int step_i = gdx > 0.0 ? 1 : -1, step_j = gdy > 0.0 ? 1 : -1;
+  const double cell_tx = std::abs(inv_x), cell_ty = std::abs(inv_y);
   double t = t_lo;
   while (t < t_hi) {
     const int i = std::clamp(static_cast<int>(std::floor(gx0 + (t + kNudge) * gdx)), 0, nx_ - 2);
     const int j = std::clamp(static_cast<int>(std::floor(gy0 + (t + kNudge) * gdy)), 0, ny_ - 2);
+    // Coarse level first: a whole super block below the ray is one step.
+    const int si = i / kSuper, sj = j / kSuper;
+    const double t_super =
+        std::min({exit_x(si * kSuper, kSuper), exit_y(sj * kSuper, kSuper), t_hi});
+    if (std::min(z_at(t), z_at(t_super)) > super_max_[static_cast<std::size_t>(sj) * nsx_ + si]) {
+      t = std::max(t_super, t + kNudge);
+      continue;
+    }
     const int bi = i / kBlock, bj = j / kBlock;
-    const double t_block = std::min(
-        {exit_t(gx0, gdx, bi * kBlock, kBlock), exit_t(gy0, gdy, bj * kBlock, kBlock), t_hi});
+    const double t_block =
+        std::min({exit_x(bi * kBlock, kBlock), exit_y(bj * kBlock, kBlock), t_super});
     if (std::min(z_at(t), z_at(t_block)) > block_max_[static_cast<std::size_t>(bj) * nbx_ + bi]) {
       t = std::max(t_block, t + kNudge);
       continue;
     }
+    // Cell by cell (Amanatides-Woo stepping) inside the block.
     int ci = i, cj = j;
-    while (t < t_block) {
-      const double t_cell = std::min({exit_t(gx0, gdx, ci, 1), exit_t(gy0, gdy, cj, 1), t_block});
-      const double hit = cell_root(ci, cj, o, d, t, t_cell);
-      if (hit >= 0.0) return hit;
-      if (t_cell >= t_block) break;
-      if (exit_t(gx0, gdx, ci, 1) <= exit_t(gy0, gdy, cj, 1)) {
-        ci += gdx > 0.0 ? 1 : -1;
-      } else {
-        cj += gdy > 0.0 ? 1 : -1;
+    double tx = exit_x(ci, 1), ty = exit_y(cj, 1);
+    while (true) {
+      const double t_cell = std::min({tx, ty, t_block});
+      const float* row = heights_.data() + static_cast<std::size_t>(cj) * nx_ + ci;
+      const double top = std::max(std::max(row[0], row[1]), std::max(row[nx_], row[nx_ + 1]));
+      if (std::min(z_at(t), z_at(t_cell)) <= top) {
+        const double hit = cell_root(ci, cj, o, d, t, t_cell);
+        if (hit >= 0.0) return hit;
       }
-      t = t_cell;
+      if (t_cell >= t_block) break;
+      if (tx <= ty) {
+        ci += step_i;
+        t = tx;
+        tx += cell_tx;
+      } else {
+        cj += step_j;
+        t = ty;
+        ty += cell_ty;
+      }
       if (ci < 0 || cj < 0 || ci > nx_ - 2 || cj > ny_ - 2) return -1.0;
     }
     t = std::max(t_block, t + kNudge);

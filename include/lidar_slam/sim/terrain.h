@@ -34,7 +34,8 @@ class Terrain {
   double max_gradient() const { return max_gradient_; }
 
  private:
-  static constexpr int kBlock = 8;  // cells per side of a skip block
+  static constexpr int kBlock = 4;   // cells per side of a skip block
+  static constexpr int kSuper = 32;  // cells per side of a coarse skip block
 
   double grid_height(double x, double y) const;
   /// First t in [ta, tb] where the ray meets the bilinear patch of cell (i, j), or -1.
@@ -50,6 +51,8 @@ class Terrain {
   std::vector<std::uint8_t> labels_;  // nx * ny cells (label index into label_ids_)
   std::vector<float> block_max_;      // nbx * nby blocks
   int nbx_ = 0, nby_ = 0;
+  std::vector<float> super_max_;  // nsx * nsy coarse blocks
+  int nsx_ = 0, nsy_ = 0;
   std::vector<std::uint32_t> label_ids_;
   double min_h_ = 0.0, max_h_ = 0.0, max_gradient_ = 0.0;
 };

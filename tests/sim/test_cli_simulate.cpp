@@ -1,0 +1,95 @@
+// `lidar_slam simulate` as a user runs it.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "sim_test_util.h"
+
+namespace lidar_slam::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+CommandResult run_simulate(const std::string& args) {
+  const std::string command = std::string(LIDAR_SLAM_BINARY) + " simulate " + args + " 2>&1";
+  CommandResult run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  char buffer[4096];
+  std::size_t n = 0;
+  while ((n = fread(buffer, 1, sizeof(buffer), pipe)) > 0) run.output.append(buffer, n);
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+class CliSimulate : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(fs::exists(LIDAR_SLAM_BINARY))
+        << "build the lidar_slam target first: " << LIDAR_SLAM_BINARY;
+  }
+};
+
+TEST_F(CliSimulate, DemoWritesTheSequenceLayout) {
+  const std::string out = test::fresh_dir("cli_demo");
+  const CommandResult run =
+      run_simulate("--scenario " + test::scenario_path("demo") + " --out " + out + " --frames 5");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("simulated 5 frames"), std::string::npos) << run.output;
+  for (int k = 0; k < 5; ++k) {
+    char name[16];
+    std::snprintf(name, sizeof(name), "%06d", k);
+    EXPECT_TRUE(fs::is_regular_file(fs::path(out) / "frames" / (std::string(name) + ".bin")));
+    EXPECT_TRUE(fs::is_regular_file(fs::path(out) / "labels" / (std::string(name) + ".label")));
+    // One uint32 label per 16-byte point.
+    EXPECT_EQ(fs::file_size(fs::path(out) / "frames" / (std::string(name) + ".bin")) / 16,
+              fs::file_size(fs::path(out) / "labels" / (std::string(name) + ".label")) / 4);
+  }
+  EXPECT_FALSE(fs::exists(fs::path(out) / "frames" / "000005.bin"));
+  for (const char* f : {"times.txt", "poses.tum", "poses.kitti", "gps.nmea", "gps.csv",
+                        "config.yaml", "scenario.yaml"}) {
+    EXPECT_TRUE(fs::is_regular_file(fs::path(out) / f)) << f;
+  }
+  std::ifstream times(fs::path(out) / "times.txt");
+  std::size_t lines = 0;
+  for (std::string line; std::getline(times, line);) ++lines;
+  EXPECT_EQ(lines, 5U);
+  // Running again replaces the previous output.
+  const CommandResult again =
+      run_simulate("--scenario " + test::scenario_path("demo") + " --out " + out + " --frames 3");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_FALSE(fs::exists(fs::path(out) / "frames" / "000004.bin"));
+}
+
+TEST_F(CliSimulate, BadScenarioIsExitCode2WithFileAndLine) {
+  const std::string dir = test::fresh_dir("cli_bad");
+  fs::create_directories(dir);
+  const std::string scenario = dir + "/bad.yaml";
+  std::ofstream(scenario) << "name: bad\npath:\n  speed: 1.0\n  sped: 2.0\n";
+  const CommandResult run = run_simulate("--scenario " + scenario + " --out " + dir + "/out");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find(scenario + ":4"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("unknown key 'path.sped'"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(dir + "/out"));
+}
+
+TEST_F(CliSimulate, BadArgumentsAreExitCode2) {
+  EXPECT_EQ(run_simulate("--scenario " + test::scenario_path("demo")).exit_code, 2);
+  EXPECT_EQ(run_simulate("--scenario " + test::scenario_path("demo") + " --out /tmp/x --format ply")
+                .exit_code,
+            2);
+  EXPECT_EQ(run_simulate("--scenario /nonexistent.yaml --out /tmp/x").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace lidar_slam::sim
