@@ -1,11 +1,268 @@
 #include "lidar_slam/app/run_job.h"
 
+#include <sys/resource.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "lidar_slam/app/progress.h"
+#include "lidar_slam/backend/pipeline.h"
 #include "lidar_slam/common/error.h"
+#include "lidar_slam/frontend/front_end.h"
+#include "lidar_slam/io/frame_source.h"
+#include "lidar_slam/io/point_cloud_io.h"
+#include "lidar_slam/io/trajectory_io.h"
 
 namespace lidar_slam {
+namespace {
 
-RunSummary run_slam(const Config&, const RunRequest&) {
-  throw Error(ErrorKind::kInternal, "run_slam is not built yet");
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+volatile std::sig_atomic_t g_stop_requested = 0;
+extern "C" void request_stop(int) { g_stop_requested = 1; }
+
+/// SIGINT/SIGTERM only raise a flag while a run is active: the loop finishes the current frame
+/// and writes what it has. The previous handlers come back when the run ends.
+class StopOnSignal {
+ public:
+  StopOnSignal() {
+    g_stop_requested = 0;
+    struct sigaction action {};
+    action.sa_handler = request_stop;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &old_int_);
+    sigaction(SIGTERM, &action, &old_term_);
+  }
+  ~StopOnSignal() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopOnSignal(const StopOnSignal&) = delete;
+  StopOnSignal& operator=(const StopOnSignal&) = delete;
+  bool requested() const { return g_stop_requested != 0; }
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+struct StageStats {
+  double sum = 0.0;
+  double max = 0.0;
+  std::size_t count = 0;
+  void add(double ms) {
+    sum += ms;
+    max = std::max(max, ms);
+    ++count;
+  }
+  nlohmann::json json() const {
+    return {{"mean", count == 0 ? 0.0 : sum / static_cast<double>(count)}, {"max", max}};
+  }
+};
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+double peak_rss_mb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux reports kilobytes
+}
+
+/// Writes through a temporary name and renames, so a crash never leaves a half-written file
+/// under the final name.
+void write_atomically(const fs::path& path, const std::function<void(const std::string&)>& write) {
+  const std::string tmp = path.string() + ".part";
+  write(tmp);
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) throw Error(ErrorKind::kInput, "cannot write " + path.string() + ": " + ec.message());
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  write_atomically(path, [&](const std::string& tmp) {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.close();
+    if (!out) throw Error(ErrorKind::kInput, "cannot write " + tmp);
+  });
+}
+
+void prepare_out_dir(const fs::path& dir, bool force) {
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) {
+      throw_usage_error("--out " + dir.string() + " exists and is not a folder");
+    }
+    if (!fs::is_empty(dir, ec) && !force) {
+      throw_usage_error("--out " + dir.string() +
+                        " is not empty (another run?); use --force to write into it");
+    }
+  }
+  fs::create_directories(dir, ec);
+  if (ec) throw Error(ErrorKind::kInput, "cannot create " + dir.string() + ": " + ec.message());
+}
+
+double path_length(const Trajectory& t) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    length += (t[i].pose.translation() - t[i - 1].pose.translation()).norm();
+  }
+  return length;
+}
+
+struct FeatureTotals {
+  double sharp = 0, less_sharp = 0, flat = 0, less_flat = 0, outliers = 0;
+  void add(const Features& f) {
+    sharp += static_cast<double>(f.sharp.size());
+    less_sharp += static_cast<double>(f.less_sharp.size());
+    flat += static_cast<double>(f.flat.size());
+    less_flat += static_cast<double>(f.less_flat.size());
+    outliers += static_cast<double>(f.outliers.size());
+  }
+  nlohmann::json mean(std::size_t frames) const {
+    const double n = frames == 0 ? 1.0 : static_cast<double>(frames);
+    return {{"sharp", sharp / n},
+            {"less_sharp", less_sharp / n},
+            {"flat", flat / n},
+            {"less_flat", less_flat / n},
+            {"outliers", outliers / n}};
+  }
+};
+
+struct RunState {
+  Trajectory trajectory;
+  std::map<std::string, StageStats> stages;
+  FeatureTotals features;
+  std::size_t degenerate = 0;
+  std::size_t skipped = 0;
+  std::size_t mapped = 0;
+};
+
+void write_outputs(const fs::path& dir, const Config& config, const RunRequest& request,
+                   const FrameSource& source, const RunState& state, const SlamPipeline& pipeline,
+                   const RunSummary& summary, std::size_t first, std::size_t end) {
+  write_atomically(dir / "trajectory.tum",
+                   [&](const std::string& p) { write_tum(p, state.trajectory); });
+  write_atomically(dir / "trajectory.kitti",
+                   [&](const std::string& p) { write_kitti_poses(p, state.trajectory); });
+  write_atomically(dir / "times.txt",
+                   [&](const std::string& p) { write_times(p, state.trajectory); });
+  write_text(dir / "config.yaml", dump_config(config));
+  if (request.save_map) {
+    std::vector<Point> points;
+    for (const Eigen::Vector3f& p : pipeline.map().whole_map(config.mapping.surf_leaf)) {
+      Point q;
+      q.x = p.x();
+      q.y = p.y();
+      q.z = p.z();
+      points.push_back(q);
+    }
+    write_atomically(dir / "map.pcd", [&](const std::string& p) { write_pcd(p, points); });
+  }
+  nlohmann::json stages;
+  for (const auto& [name, stats] : state.stages) stages[name] = stats.json();
+  const nlohmann::json run = {
+      {"complete", summary.complete},
+      {"frames", summary.frames},
+      {"frames_requested", end - first},
+      {"first_frame", first},
+      {"input", request.input},
+      {"time_source", source.time_source()},
+      {"ground_method", summary.ground_method},
+      {"command_line", request.command_line},
+      {"seconds", summary.seconds},
+      {"hz", summary.hz},
+      {"stage_ms", stages},
+      {"features_mean", state.features.mean(summary.frames)},
+      {"degenerate_frames", summary.degenerate_frames},
+      {"skipped_frames", summary.skipped_frames},
+      {"mapped_frames", state.mapped},
+      {"keyframes", pipeline.map().keyframe_count()},
+      {"path_length_m", summary.path_length_m},
+      {"peak_rss_mb", peak_rss_mb()},
+  };
+  write_text(dir / "run.json", run.dump(2) + "\n");
+}
+
+}  // namespace
+
+RunSummary run_slam(const Config& base_config, const RunRequest& request) {
+  Config config = base_config;
+  if (!request.ground_method.empty()) config.ground.method = request.ground_method;
+  validate_config(config, "--ground");
+
+  FrameSourceOptions source_options;
+  source_options.times_file = request.times_file;
+  source_options.scan_period = config.sensor.scan_period;
+  const FrameSource source = FrameSource::open(request.input, source_options);
+  const std::size_t first = request.first_frame;
+  const std::size_t end = std::min(request.end_frame, source.size());
+  if (source.size() == 0) throw Error(ErrorKind::kInput, "no frames in " + request.input);
+  if (first >= end) {
+    throw_usage_error("--frames selects no frame (the sequence has " +
+                      std::to_string(source.size()) + ")");
+  }
+  const fs::path dir(request.out_dir);
+  prepare_out_dir(dir, request.force);
+
+  const FrontEnd front_end(config);
+  SlamPipeline pipeline(config);
+  RunState state;
+  RunSummary summary;
+  summary.out_dir = request.out_dir;
+  summary.ground_method = config.ground.method;
+
+  StopOnSignal stop;
+  ProgressBar progress(request.quiet ? nullptr : &std::cerr, end - first);
+  const auto run_start = Clock::now();
+  try {
+    for (std::size_t i = first; i < end && !stop.requested(); ++i) {
+      auto t = Clock::now();
+      const Scan scan = source.read(i);
+      state.stages["read"].add(ms_since(t));
+      const FrontEndResult fe = front_end.process(scan);
+      state.stages["projection"].add(fe.timings.projection_ms);
+      state.stages["ground"].add(fe.timings.ground_ms);
+      state.stages["segmentation"].add(fe.timings.segmentation_ms);
+      state.stages["features"].add(fe.timings.features_ms);
+      const FrameEstimate e = pipeline.process(fe.features);
+      state.stages["odometry"].add(e.odometry_ms);
+      state.stages["mapping"].add(e.mapping_ms);
+      state.features.add(fe.features);
+      state.degenerate += e.degenerate ? 1 : 0;
+      state.skipped += e.skipped ? 1 : 0;
+      state.mapped += e.mapped ? 1 : 0;
+      state.trajectory.push_back({source.stamps()[i], e.pose});
+      progress.update(state.trajectory.size());
+    }
+  } catch (const Error&) {
+    // Keep what was done (marked incomplete) before reporting the bad frame.
+    summary.frames = state.trajectory.size();
+    if (!state.trajectory.empty()) {
+      write_outputs(dir, config, request, source, state, pipeline, summary, first, end);
+    }
+    throw;
+  }
+  progress.finish(state.trajectory.size());
+
+  summary.frames = state.trajectory.size();
+  summary.seconds = std::chrono::duration<double>(Clock::now() - run_start).count();
+  summary.hz = summary.seconds > 0 ? static_cast<double>(summary.frames) / summary.seconds : 0.0;
+  summary.path_length_m = path_length(state.trajectory);
+  summary.degenerate_frames = state.degenerate;
+  summary.skipped_frames = state.skipped;
+  summary.complete = summary.frames == end - first;
+  write_outputs(dir, config, request, source, state, pipeline, summary, first, end);
+  summary.trajectory = std::move(state.trajectory);
+  return summary;
 }
 
 }  // namespace lidar_slam

@@ -40,18 +40,17 @@ FrameEstimate SlamPipeline::process(const Features& input) {
   estimate.pose = correction_ * odom_pose_;
   start = std::chrono::steady_clock::now();
   if (config_.mapping.enabled) {
+    const MappingOptions& m = config_.mapping;
     std::vector<Eigen::Vector3f> surfaces = positions(features->less_flat);
     const std::vector<Eigen::Vector3f> outliers = positions(features->outliers);
     surfaces.insert(surfaces.end(), outliers.begin(), outliers.end());
-    const std::vector<Eigen::Vector3f> edges =
-        voxel_filter(positions(features->less_sharp), config_.mapping.corner_leaf);
-    surfaces = voxel_filter(surfaces, config_.mapping.surf_leaf);
+    const std::vector<Eigen::Vector3f> edges_full = positions(features->less_sharp);
 
-    if (map_.keyframe_count() > 0 &&
-        frames_ % static_cast<std::size_t>(config_.mapping.every_n_frames) == 0) {
+    if (map_.keyframe_count() > 0 && frames_ % static_cast<std::size_t>(m.every_n_frames) == 0) {
       map_.update(estimate.pose.translation());
-      estimate.mapping = refine_against_map(estimate.pose, edges, surfaces, map_, config_.mapping,
-                                            config_.odometry);
+      estimate.mapping =
+          refine_against_map(estimate.pose, voxel_filter(edges_full, m.scan_corner_leaf),
+                             voxel_filter(surfaces, m.scan_surf_leaf), map_, m, config_.odometry);
       estimate.mapped = true;
       if (estimate.mapping.updated) {
         estimate.pose = estimate.mapping.pose;
@@ -61,7 +60,10 @@ FrameEstimate SlamPipeline::process(const Features& input) {
       }
       estimate.degenerate = estimate.degenerate || estimate.mapping.weak_directions > 0;
     }
-    if (map_.wants_keyframe(estimate.pose)) map_.add_keyframe(estimate.pose, edges, surfaces);
+    if (map_.wants_keyframe(estimate.pose)) {
+      map_.add_keyframe(estimate.pose, voxel_filter(edges_full, m.corner_leaf),
+                        voxel_filter(surfaces, m.surf_leaf));
+    }
   }
   estimate.mapping_ms = ms_since(start);
 

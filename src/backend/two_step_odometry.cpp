@@ -106,7 +106,12 @@ OdometryResult TwoStepOdometry::register_scan(const Features& features,
   }
   // The k-d trees of this scan are built once and serve as the next scan's targets.
   last_edges_ = FeatureIndex(features.less_sharp);
-  last_surfaces_ = FeatureIndex(features.less_flat);
+  // Step 1 matches ground flats only, so only ground points can be their planes.
+  FeatureCloud ground;
+  for (const FeaturePoint& f : features.less_flat) {
+    if (f.ground) ground.push_back(f);
+  }
+  last_surfaces_ = FeatureIndex(ground);
   has_last_ = true;
   return result;
 }

@@ -1,15 +1,81 @@
-#include "commands.h"
-
+#include <cstdio>
 #include <iostream>
+#include <memory>
+#include <string>
+
+#include "commands.h"
+#include "lidar_slam/app/run_job.h"
+#include "lidar_slam/common/error.h"
 
 namespace lidar_slam::cli {
+namespace {
+
+struct RunArgs {
+  std::string config;
+  std::string frames;
+  RunRequest request;
+};
+
+/// "A:B" (B exclusive), "A:" or ":B".
+void parse_frames(const std::string& text, RunRequest& request) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) throw_usage_error("--frames wants A:B, got '" + text + "'");
+  auto number = [&](const std::string& s, std::size_t fallback) -> std::size_t {
+    if (s.empty()) return fallback;
+    std::size_t used = 0;
+    unsigned long long v = 0;
+    try {
+      v = std::stoull(s, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != s.size() || s[0] == '-') {
+      throw_usage_error("--frames wants A:B with frame numbers, got '" + text + "'");
+    }
+    return static_cast<std::size_t>(v);
+  };
+  request.first_frame = number(text.substr(0, colon), 0);
+  request.end_frame = number(text.substr(colon + 1), request.end_frame);
+  if (request.end_frame <= request.first_frame) {
+    throw_usage_error("--frames A:B needs A < B, got '" + text + "'");
+  }
+}
+
+}  // namespace
 
 Action add_run_command(CLI::App& app) {
-  CLI::App* sub = app.add_subcommand("run", "run (not built yet)");
-  (void)sub;
-  return [] {
-    std::cerr << "lidar_slam run: not implemented yet\n";
-    return 1;
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* sub = app.add_subcommand("run", "run SLAM over a sequence and write a results folder");
+  sub->add_option("--config", args->config, "YAML config (see configs/)")->required();
+  sub->add_option("--input", args->request.input, "sequence folder")->required();
+  sub->add_option("--ground", args->request.ground_method, "ground method: lego | refined | gpf")
+      ->check(CLI::IsMember({"lego", "refined", "gpf"}));
+  sub->add_option("--out", args->request.out_dir, "results folder (created)")->default_val("run");
+  sub->add_option("--frames", args->frames, "frame range A:B (B exclusive)");
+  sub->add_option("--times", args->request.times_file, "explicit frame times file");
+  sub->add_flag("--force", args->request.force, "write into an existing, non-empty folder");
+  sub->add_flag("--save-map", args->request.save_map, "also write map.pcd (voxel filtered)");
+  sub->add_flag("--quiet", args->request.quiet, "no progress bar");
+  return [args, &app] {
+    RunRequest request = args->request;
+    if (!args->frames.empty()) parse_frames(args->frames, request);
+    request.command_line = "lidar_slam run --config " + args->config + " --input " + request.input +
+                           " --out " + request.out_dir;
+    if (!request.ground_method.empty())
+      request.command_line += " --ground " + request.ground_method;
+    if (!args->frames.empty()) request.command_line += " --frames " + args->frames;
+    (void)app;
+    const Config config = load_config(args->config);
+    const RunSummary s = run_slam(config, request);
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "lidar_slam run: %zu frames in %.1f s (%.1f frames/s), path %.2f m, "
+                  "%zu degenerate, %zu skipped, ground %s%s -> %s",
+                  s.frames, s.seconds, s.hz, s.path_length_m, s.degenerate_frames, s.skipped_frames,
+                  s.ground_method.c_str(), s.complete ? "" : " (INTERRUPTED, partial results)",
+                  s.out_dir.c_str());
+    std::cerr << line << "\n";
+    return s.complete ? exit_code::kOk : exit_code::kInterrupted;
   };
 }
 

@@ -8,14 +8,14 @@
 namespace lidar_slam {
 
 struct OdometryOptions {
-  int max_iterations = 25;            ///< per step
-  int reassociate_every = 5;          ///< iterations between correspondence searches
-  int min_residuals = 10;             ///< a step with fewer keeps its prior (LeGO: 10)
-  double nearest_sq_dist = 25.0;      ///< m^2, k-d tree gate
+  int max_iterations = 25;              ///< per step
+  int reassociate_every = 5;            ///< iterations between correspondence searches
+  int min_residuals = 10;               ///< a step with fewer keeps its prior (LeGO: 10)
+  double nearest_sq_dist = 25.0;        ///< m^2, k-d tree gate
   double degeneracy_eigenvalue = 10.0;  ///< directions weaker than this are not moved along
-  bool deskew = false;                ///< constant-velocity de-skew (off for KITTI, pre-deskewed)
-  std::string robust_loss = "huber";  ///< none | huber | cauchy
-  double robust_loss_scale = 0.1;     ///< metres
+  bool deskew = false;                  ///< constant-velocity de-skew (off for KITTI, pre-deskewed)
+  std::string robust_loss = "huber";    ///< none | huber | cauchy
+  double robust_loss_scale = 0.1;       ///< metres
 };
 
 template <class V>
@@ -33,14 +33,19 @@ void visit(V& v, OdometryOptions& o) {
 
 struct MappingOptions {
   bool enabled = true;
-  int every_n_frames = 1;            ///< scan-to-map cadence (LeGO: about 3 at 10 Hz)
-  double keyframe_distance = 0.3;    ///< metres between keyframes
-  double keyframe_radius = 50.0;     ///< metres, local map from keyframes within this
-  int max_keyframes = 50;            ///< bound on local-map keyframes
-  double corner_leaf = 0.2;          ///< metres
-  double surf_leaf = 0.4;            ///< metres
+  int every_n_frames = 1;          ///< scan-to-map cadence (LeGO: about 3 at 10 Hz)
+  double keyframe_distance = 0.3;  ///< metres between keyframes
+  double keyframe_radius = 50.0;   ///< metres, local map from keyframes within this
+  int max_keyframes = 50;          ///< bound on local-map keyframes
+  double corner_leaf = 0.2;        ///< metres
+  double surf_leaf = 0.4;          ///< metres
+  /// Leaves of the current scan's clouds matched against the map. Coarser than the map's:
+  /// the map keeps detail, the scan only needs enough well-spread residuals, and matching
+  /// cost grows with their number (HDL-64E gives ~17k less-flat points a sweep).
+  double scan_corner_leaf = 0.4;  ///< metres
+  double scan_surf_leaf = 1.0;    ///< metres
   int max_iterations = 10;
-  int reassociate_every = 2;         ///< LM iterations between map correspondence searches
+  int reassociate_every = 2;  ///< LM iterations between map correspondence searches
   int min_residuals = 50;
   double degeneracy_eigenvalue = 100.0;
 };
@@ -54,6 +59,8 @@ void visit(V& v, MappingOptions& o) {
   v.field("max_keyframes", o.max_keyframes, "local map bound", 1.0, 100000.0);
   v.field("corner_leaf", o.corner_leaf, "metres", 0.0, 10.0);
   v.field("surf_leaf", o.surf_leaf, "metres", 0.0, 10.0);
+  v.field("scan_corner_leaf", o.scan_corner_leaf, "metres, current scan edges", 0.0, 10.0);
+  v.field("scan_surf_leaf", o.scan_surf_leaf, "metres, current scan surfaces", 0.0, 10.0);
   v.field("max_iterations", o.max_iterations, "scan-to-map iterations", 1.0, 1000.0);
   v.field("reassociate_every", o.reassociate_every, "iterations between re-association", 1.0,
           1000.0);
