@@ -95,8 +95,8 @@ std::vector<std::string> list_frames(const fs::path& dir) {
   const FrameFiles files = scan_frames_dir(dir);
   if (files.bin > 0 && files.pcd > 0) {
     throw_input_error(dir.string(), -1,
-                      "mixes .bin (" + std::to_string(files.bin) + " files) and .pcd (" +
-                          std::to_string(files.pcd) + " files) frames; keep one kind");
+                      "mixes .bin and .pcd frames (" + std::to_string(files.bin) + " .bin, " +
+                          std::to_string(files.pcd) + " .pcd); keep one kind");
   }
   if (files.by_number.empty()) throw_input_error(dir.string(), -1, "no .bin or .pcd frames");
   std::vector<std::string> paths;

@@ -1,10 +1,10 @@
 #include "frame_times.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <optional>
-#include <sstream>
 
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/io/time_parse.h"
@@ -27,11 +27,11 @@ std::optional<double> parse_seconds(const std::string& text) {
   return value;
 }
 
+// The shortest text that reads back as the same double: what the user wrote, in most cases.
 std::string as_text(double seconds) {
-  std::ostringstream out;
-  out.precision(17);
-  out << seconds;
-  return out.str();
+  char text[32];
+  const std::to_chars_result end = std::to_chars(text, text + sizeof text, seconds);
+  return std::string(text, end.ptr);
 }
 
 struct ParsedLine {

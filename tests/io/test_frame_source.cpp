@@ -76,8 +76,7 @@ TEST(FrameSource, MixedExtensionsAreAnErrorNamingBoth) {
   write_tagged_bin(dir / "000001.bin", 1);
   write_pcd((dir / "000002.pcd").string(), {});
   const Error e = input_error_of([&] { FrameSource::open(dir.string()); });
-  EXPECT_TRUE(contains(e.message(), ".bin (2 files)")) << e.what();
-  EXPECT_TRUE(contains(e.message(), ".pcd (1 files)")) << e.what();
+  EXPECT_TRUE(contains(e.message(), "2 .bin, 1 .pcd")) << e.what();
 }
 
 TEST(FrameSource, FileWithoutNumberOrRepeatedNumberIsAnError) {
@@ -135,7 +134,8 @@ TEST(FrameSource, DecreasingTimeIsAnErrorAtItsLine) {
   EXPECT_EQ(e.where().file, (dir / "times.txt").string());
   EXPECT_EQ(e.where().line, 3);
   EXPECT_TRUE(contains(e.what(), "times.txt:3:")) << e.what();
-  EXPECT_TRUE(contains(e.message(), "earlier")) << e.what();
+  EXPECT_TRUE(contains(e.message(), "time 0.1 is earlier than the previous frame's 0.2"))
+      << e.what();
 }
 
 TEST(FrameSource, DuplicateTimeIsAnErrorAtItsLine) {
