@@ -68,6 +68,9 @@ TEST(FrameSource, MissingOrEmptyFolderIsAnError) {
   const Error empty = input_error_of([&] { FrameSource::open(dir.string()); });
   EXPECT_EQ(empty.where().file, dir.string());
   EXPECT_TRUE(contains(empty.message(), "no .bin or .pcd frames")) << empty.what();
+  write_tagged_bin(dir / "000000.bin", 0);
+  const Error file = input_error_of([&] { FrameSource::open((dir / "000000.bin").string()); });
+  EXPECT_TRUE(contains(file.message(), "not a folder")) << file.what();
 }
 
 TEST(FrameSource, MixedExtensionsAreAnErrorNamingBoth) {
