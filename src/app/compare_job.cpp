@@ -56,9 +56,9 @@ CompareOutcome run_compare(const Config& config, const CompareRequest& request) 
   // Fail on a bad baseline before the expensive runs, not after.
   std::optional<Baseline> baseline;
   if (!request.baseline.empty()) baseline = load_baseline(request.baseline);
-
   CompareOutcome out;
   out.sequence = request.sequence.empty() ? sequence_name(request.input) : request.sequence;
+  if (baseline) check_drift({}, std::nullopt, &*baseline, out.sequence);  // throws if unknown
   std::ostringstream summary;
   for (const std::string& method : request.methods) {
     RunRequest run;

@@ -40,7 +40,7 @@ Alignment fit(const std::vector<MatchedFrame>& matched, const std::vector<Eigen:
 void describe_accuracy(EvalResult& r) {
   const double a = r.accuracy_start.accuracy_m, b = r.accuracy_end.accuracy_m;
   std::ostringstream note;
-  note.precision(2);
+  note.precision(3);
   note << std::fixed;
   if (r.reference_kind == "poses") {
     note << "ground-truth poses: no stated uncertainty";
@@ -55,8 +55,11 @@ void describe_accuracy(EvalResult& r) {
     r.reference_uncertainty_m = std::hypot(a, b);
     r.drift_within_uncertainty = r.drift.final_drift_m < r.reference_uncertainty_m;
     note << "reference accuracy " << a << " m at start, " << b << " m at end (fix "
-         << r.accuracy_start.fix << " / " << r.accuracy_end.fix << "), combined "
-         << r.reference_uncertainty_m << " m";
+         << r.accuracy_start.fix << " / " << r.accuracy_end.fix;
+    if (r.accuracy_start.hdop >= 0.0) {
+      note << ", HDOP " << r.accuracy_start.hdop << " / " << r.accuracy_end.hdop;
+    }
+    note << "), combined " << r.reference_uncertainty_m << " m";
     if (r.drift_within_uncertainty) {
       note << ": the final drift of " << r.drift.final_drift_m
            << " m is below the reference's own uncertainty, so it cannot be told from "

@@ -16,15 +16,6 @@ std::string fixed(double v, int digits) {
   return buffer;
 }
 
-std::string optional_m(double v) { return v >= 0.0 ? fixed(v, 2) + " m" : "not stated"; }
-
-std::string accuracy_text(const ReferenceAccuracy& a) {
-  if (a.fix.empty()) return "ground truth";
-  std::string s = "fix " + a.fix + ", accuracy " + optional_m(a.accuracy_m);
-  if (a.hdop >= 0.0) s += ", HDOP " + fixed(a.hdop, 1);
-  return s;
-}
-
 void metrics_section(std::ostringstream& out, const EvalResult& r) {
   out << "| metric | value |\n|---|---:|\n"
       << "| reference distance | " << fixed(r.drift.distance_m, 3) << " m |\n"
@@ -43,8 +34,7 @@ void metrics_section(std::ostringstream& out, const EvalResult& r) {
   if (r.kitti.has_rotation) out << ", " << fixed(r.kitti.rotation_deg_per_m, 5) << " deg/m";
   out << " |\n\n";
   if (!r.kitti.note.empty()) out << "KITTI segment metric: " << r.kitti.note << ".\n\n";
-  out << "Reference accuracy: start " << accuracy_text(r.accuracy_start) << "; end "
-      << accuracy_text(r.accuracy_end) << ". " << r.accuracy_note << ".\n\n";
+  out << "Reference accuracy: " << r.accuracy_note << ".\n\n";
 }
 
 void reference_section(std::ostringstream& out, const EvalResult& r) {

@@ -16,7 +16,7 @@ namespace lidar_slam {
 
 struct AssociationOptions {
   double clock_offset_s = 0.0;  ///< added to every trajectory time before matching
-  double max_gap_s = 1.5;       ///< neighbouring reference samples farther apart reject a frame
+  double max_gap_s = 0.5;       ///< neighbouring reference samples farther apart reject a frame
 };
 
 struct MatchedFrame {

@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# CI regression gate on drift %: runs `lidar_slam compare` on the three gated sequences and
+# checks every method against tests/regression/baseline.yaml.
+#
+#   tests/regression/run_gate.sh BUILD_DIR [WORK_DIR]
+#
+# BUILD_DIR holds the lidar_slam binary and the unpacked real data (BUILD_DIR/data, see
+# ../shared/data/unpack.sh). WORK_DIR (default BUILD_DIR/regression) is replaced.
+# Exit code: 0 all within the baseline, 3 a drift regression (the output names the method and
+# the margin), 2 a bad input, 1 anything else. All three sequences run even when one fails.
+set -uo pipefail
+
+if [[ $# -lt 1 ]]; then
+  echo "usage: $0 BUILD_DIR [WORK_DIR]" >&2
+  exit 2
+fi
+BUILD=$(cd "$1" && pwd) || exit 2
+SOURCE=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+BIN="$BUILD/lidar_slam"
+BASELINE="$SOURCE/tests/regression/baseline.yaml"
+WORK=${2:-"$BUILD/regression"}
+KITTI="$BUILD/data/kitti_2011_09_26_drive_0005"
+# The offroad trail is ~1150 frames; its first 200 (about 60 m) keep the gate under budget.
+OFFROAD_FRAMES=200
+
+[[ -x "$BIN" ]] || { echo "run_gate: no lidar_slam binary in $BUILD" >&2; exit 2; }
+rm -rf "$WORK" && mkdir -p "$WORK"
+
+worst=0
+results=()
+# Records one step's exit code; a regression (3) outranks an error, which outranks success.
+record() {
+  local name=$1 code=$2
+  results+=("$name: exit $code")
+  if [[ $code -eq 3 ]]; then
+    worst=3
+  elif [[ $code -ne 0 && $worst -ne 3 ]]; then
+    worst=$code
+  fi
+}
+
+# Simulated sequences are gated against their exact ground-truth poses: the gate should see the
+# SLAM change, not the simulated GPS noise.
+simulated() {
+  local name=$1 frames=$2
+  local sim="$WORK/sim/$name"
+  if ! "$BIN" simulate --scenario "$SOURCE/data_samples/scenarios/$name.yaml" --out "$sim" \
+      --frames "$frames" > "$WORK/$name.simulate.log" 2>&1; then
+    echo "run_gate: simulate $name failed:" >&2
+    tail -5 "$WORK/$name.simulate.log" >&2
+    record "$name" 1
+    return
+  fi
+  echo "== $name (simulated, $( (ls "$sim/frames" | wc -l) 2>/dev/null) frames)"
+  "$BIN" compare --config "$sim/config.yaml" --input "$sim" --gt-poses "$sim/poses.tum" \
+    --out "$WORK/$name" --baseline "$BASELINE" --sequence "$name" --quiet
+  record "$name" $?
+}
+
+start=$SECONDS
+simulated demo 0
+simulated offroad_atv "$OFFROAD_FRAMES"
+
+echo "== kitti_2011_09_26_drive_0005 (real, OXTS reference)"
+if [[ ! -d "$KITTI/velodyne_points/data" ]]; then
+  bash "$SOURCE/../shared/data/unpack.sh" "$BUILD/data" > /dev/null 2>&1 || true
+fi
+if [[ -d "$KITTI/velodyne_points/data" ]]; then
+  "$BIN" compare --config "$SOURCE/configs/hdl64e_kitti.yaml" --input "$KITTI" \
+    --gps "$KITTI/oxts" --out "$WORK/kitti_2011_09_26_drive_0005" --baseline "$BASELINE" \
+    --sequence kitti_2011_09_26_drive_0005 --quiet
+  record kitti_2011_09_26_drive_0005 $?
+else
+  echo "run_gate: no KITTI drive at $KITTI (unpack ../shared/data first)" >&2
+  record kitti_2011_09_26_drive_0005 2
+fi
+
+echo "== gate summary ($((SECONDS - start)) s)"
+printf '  %s\n' "${results[@]}"
+case $worst in
+  0) echo "gate: passed" ;;
+  3) echo "gate: DRIFT REGRESSION (see REGRESSION lines above)" ;;
+  *) echo "gate: could not run every sequence (exit $worst)" ;;
+esac
+exit "$worst"
