@@ -16,7 +16,8 @@ class JoinRule {
   JoinRule(const RangeImage& image, const RefinedGroundOptions& options)
       : image_(image),
         tan_threshold_(static_cast<float>(std::tan(options.angle_threshold_deg * kDegToRad))),
-        max_height_step_(static_cast<float>(options.max_height_step)) {}
+        max_height_step_(static_cast<float>(options.max_height_step)),
+        max_row_step_(static_cast<float>(options.max_row_step)) {}
 
   /// The segment between two cells rises less than the angle threshold from the horizontal.
   bool flat(int a, int b) const {
@@ -24,21 +25,30 @@ class JoinRule {
     return std::abs(d.z()) < tan_threshold_ * std::hypot(d.x(), d.y());
   }
 
-  /// Moving up one row: the paper's vertical angle between the two neighbours.
-  bool join_vertical(int from, int to) const { return flat(from, to); }
+  /// Moving up one row: the paper's vertical angle between the two neighbours, and a bounded
+  /// height step.
+  bool join_vertical(int from, int to) const {
+    return std::abs(point(to).z() - point(from).z()) <= max_row_step_ && flat(from, to);
+  }
 
-  /// Moving along a row: the segment is short and level, and the cell stepped onto is itself
-  /// flat in the radial direction (towards its lower neighbour, or its upper one in row 0).
-  /// A ring is level along walls too, so the first two tests alone would let the ground leak
-  /// sideways onto the base ring of every wall.
+  /// Moving along a row: the height step is small, and the cell stepped onto does not rise
+  /// steeply from the cell below it. A ring is level along walls too, so the height step alone
+  /// would let the ground leak sideways onto the base ring of every wall; the cell below a
+  /// wall's base ring is the floor in front of it.
   bool join_same_row(int from, int to, int row, int col) const {
     const Eigen::Vector3f d = point(to) - point(from);
-    if (std::abs(d.z()) > max_height_step_ || !flat(from, to)) return false;
+    // No angle test between the two: neighbours in a row can be millimetres apart, where
+    // range noise alone makes any angle.
+    if (std::abs(d.z()) > max_height_step_) return false;
     if (row > 0 && image_.valid(image_.index(row - 1, col))) {
       return flat(image_.index(row - 1, col), to);
     }
+    // Nothing below: refuse only a vertical face, a steep cell above at the same horizontal
+    // distance (the floor beside a wall has the wall above it too, but farther out).
     if (row + 1 < image_.rows && image_.valid(image_.index(row + 1, col))) {
-      return flat(to, image_.index(row + 1, col));
+      const int above = image_.index(row + 1, col);
+      const Eigen::Vector3f up = point(above) - point(to);
+      if (!flat(to, above) && std::hypot(up.x(), up.y()) < max_height_step_) return false;
     }
     return true;
   }
@@ -51,6 +61,7 @@ class JoinRule {
   const RangeImage& image_;
   float tan_threshold_;
   float max_height_step_;
+  float max_row_step_;
 };
 
 }  // namespace

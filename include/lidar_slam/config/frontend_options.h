@@ -31,6 +31,9 @@ struct RefinedGroundOptions {
   /// Same-row neighbours further apart than this in height are not joined: a ring stepping
   /// from the floor onto a table top or a kerb sees a small slope over a long gap.
   double max_height_step = 0.1;  ///< metres
+  /// Vertical neighbours further apart in height than this are not joined: at grazing angles
+  /// the next ring can land many metres on, where a wall looks flat across the gap.
+  double max_row_step = 0.5;  ///< metres
 };
 
 template <class V>
@@ -42,6 +45,8 @@ void visit(V& v, RefinedGroundOptions& o) {
   v.field("min_cluster_size", o.min_cluster_size, "clusters larger than this are ground", 0.0, 1e7);
   v.field("max_height_step", o.max_height_step, "metres, max height step between same-row cells",
           0.0, 10.0);
+  v.field("max_row_step", o.max_row_step, "metres, max height step between vertical neighbours",
+          0.0, 100.0);
 }
 
 /// Zermas et al. 2017 ground plane fitting (reference section 7).
