@@ -1,7 +1,7 @@
 # campus_slopes: a small UGV with a VLP-16 drives a loop of about 300 m around a campus
 # block at up to 2 m/s, past buildings and trees, over two ramps of different gradients
 # (8 % rising east across x = 30..50 m, 15 % rising north across y = 12..28 m), slowing in
-# the turns. Mirrors the paper's campus experiments. Full length: about 1550 frames.
+# the turns. Mirrors the paper's campus experiments. Full length: 1845 frames (290 m).
 name: campus_slopes
 seed: 11
 world_seed: 3
@@ -21,9 +21,13 @@ path:
   turn_radius: 6.0
   waypoints:
     - {x: 20.0, y: 0.0, speed: 1.5}
+    - {x: 60.0, y: 0.0, speed: 2.0}
     - {x: 100.0, y: 0.0, speed: 1.2}
+    - {x: 100.0, y: 25.0, speed: 2.0}
     - {x: 100.0, y: 50.0, speed: 1.2}
+    - {x: 50.0, y: 50.0, speed: 2.0}
     - {x: 0.0, y: 50.0, speed: 1.2}
+    - {x: 0.0, y: 25.0, speed: 2.0}
     - {x: 0.0, y: 0.0, speed: 1.2}
     - {x: 20.0, y: 0.0, speed: 1.5}
 terrain:

@@ -1,7 +1,7 @@
 # indoor_corridor: a VLP-16 pitched forward by 10 degrees on a small robot drives down a
 # 42 m corridor (2.6 m wide, 2.7 m ceiling) into a lobby (16 m x 20 m, 4.5 m ceiling) with
-# four tables, and loops around the tables. The low ceiling and table tops are where
-# LeGO-LOAM's ground rule labels non-ground as ground. Full length: about 870 frames.
+# four tables, and loops around the tables (85 m, 855 frames). The low ceiling and the
+# table tops are where LeGO-LOAM's ground rule labels non-ground as ground.
 # GPS does not work indoors; the log is written anyway (all RTK fixed) so every scenario
 # has the same folder layout, and it is the exact antenna path plus noise.
 name: indoor_corridor

@@ -1,7 +1,7 @@
 # offroad_atv: an ATV with a VLP-16 mounted tilted (7 degrees pitched forward, 2 degrees
 # rolled) drives a trail of about 670 m (the paper's ATV run was 669.93 m) over rolling
 # ground with bushes and a few trees at 5-7 m/s, with an RTK-GPS log that has float and
-# lost stretches. Full length: about 1150 frames.
+# lost stretches. Full length: 670.0 m, 1152 frames.
 name: offroad_atv
 seed: 31
 world_seed: 9
@@ -27,7 +27,7 @@ path:
     - {x: 60.0, y: 140.0, speed: 6.0}
     - {x: 10.0, y: 80.0, speed: 5.0}
     - {x: 30.0, y: 30.0, speed: 6.0}
-    - {x: 135.0, y: 62.0, speed: 5.0}
+    - {x: 180.0, y: 75.5, speed: 5.0}
 terrain:
   height: 0.0
   cell: 0.5
