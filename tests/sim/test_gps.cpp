@@ -3,8 +3,10 @@
 
 #include <GeographicLib/LocalCartesian.hpp>
 #include <cmath>
+#include <filesystem>
 
 #include "lidar_slam/io/gps_log.h"
+#include "lidar_slam/io/gps_writer.h"
 #include "lidar_slam/sim/gps_simulator.h"
 #include "lidar_slam/sim/simulation.h"
 #include "sim_test_util.h"
@@ -48,17 +50,19 @@ Errors check_log(const GpsLog& log, const Simulation& sim) {
 TEST(Gps, LogRoundTripsThroughNmeaAndCsvWithinTheNoise) {
   Scenario scenario = test::load_sample("demo");
   scenario.gps.clock_offset = 0.25;
-  SimulateOptions options;
-  options.frames = 140;
-  options.out_dir = test::fresh_dir("gps");
-  simulate_sequence(scenario, options);
   const Simulation sim(scenario);
+  // The same writers simulate_sequence uses, without rendering the frames.
+  const std::string dir = test::fresh_dir("gps");
+  std::filesystem::create_directories(dir);
+  const std::vector<GpsFix> written = sim.gps(140, 1);
+  write_nmea(dir + "/gps.nmea", written);
+  write_gps_csv(dir + "/gps.csv", written);
   // demo: float 6-8 s, lost 11-12 s, 140 frames = 13.9 s at 10 Hz.
   const std::size_t epochs = 140, lost = 10, floating = 20;
   for (const char* file : {"gps.nmea", "gps.csv"}) {
     GpsReadOptions read;
     read.min_fix = FixQuality::kSingle;
-    const GpsLog log = read_gps_log(options.out_dir + "/" + file, read);
+    const GpsLog log = read_gps_log(dir + "/" + file, read);
     SCOPED_TRACE(file);
     ASSERT_EQ(log.fixes.size(), epochs - lost);
     const Errors count = check_log(log, sim);
