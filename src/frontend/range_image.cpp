@@ -22,6 +22,26 @@ Eigen::Isometry3f mount_transform(const ExtrinsicOptions& mount) {
 
 namespace {
 
+/// atan2 to within 1e-5 rad (0.0006 deg, under 1/300 of a 0.2 deg column), several times
+/// faster than std::atan2: projection runs it once per point, 120k times per HDL-64E sweep.
+float fast_atan2(float y, float x) {
+  constexpr float kPi = 3.14159265358979323846F;
+  const float ax = std::abs(x);
+  const float ay = std::abs(y);
+  if (ax == 0.F && ay == 0.F) return 0.F;
+  const bool steep = ay > ax;
+  const float a = steep ? ax / ay : ay / ax;
+  const float s = a * a;
+  // Minimax polynomial for atan on [0, 1].
+  float r =
+      ((((-0.0117212F * s + 0.05265332F) * s - 0.11643287F) * s + 0.19354346F) * s - 0.33262347F) *
+          s * a +
+      0.99997726F * a;
+  if (steep) r = 0.5F * kPi - r;
+  if (x < 0.F) r = kPi - r;
+  return y < 0.F ? -r : r;
+}
+
 int column_from_yaw(float yaw_rad, int cols) {
   constexpr float kInvTwoPi = 0.15915494309189533577F;
   int col =
@@ -33,7 +53,7 @@ int column_from_yaw(float yaw_rad, int cols) {
 
 }  // namespace
 
-int azimuth_column(float x, float y, int cols) { return column_from_yaw(std::atan2(y, x), cols); }
+int azimuth_column(float x, float y, int cols) { return column_from_yaw(fast_atan2(y, x), cols); }
 
 RangeImage project_scan(const Scan& scan, const SensorOptions& sensor) {
   RangeImage image;
@@ -49,7 +69,7 @@ RangeImage project_scan(const Scan& scan, const SensorOptions& sensor) {
 
   const std::vector<Point>& points = scan.points;
   std::vector<float> yaw(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) yaw[i] = std::atan2(points[i].y, points[i].x);
+  for (std::size_t i = 0; i < points.size(); ++i) yaw[i] = fast_atan2(points[i].y, points[i].x);
 
   std::vector<std::int16_t> scan_order_rows;
   if (scan.has_ring) {

@@ -182,3 +182,29 @@ TEST(ProjectScan, RowsFromElevationWithoutRing) {
 
 }  // namespace
 }  // namespace lidar_slam
+
+namespace lidar_slam {
+namespace {
+
+TEST(AzimuthColumn, MatchesExactAtan2AwayFromBinEdges) {
+  // The projection's fast atan2 may differ from std::atan2 by 1e-5 rad: only directions that
+  // close to a column edge may land in the neighbouring column.
+  const int cols = 1800;
+  const double bin = 2.0 * 3.14159265358979323846 / cols;
+  int checked = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double yaw = -3.14159 + 6.28318 * (i + 0.37) / 200000.0;
+    const auto x = static_cast<float>(std::cos(yaw) * (1.0 + i % 7));
+    const auto y = static_cast<float>(std::sin(yaw) * (1.0 + i % 7));
+    const double exact = std::atan2(static_cast<double>(y), static_cast<double>(x)) / bin;
+    if (std::abs(exact - std::floor(exact) - 0.5) < 2e-5 / bin) continue;
+    int col = static_cast<int>(std::lround(exact)) + cols / 2;
+    col = (col % cols + cols) % cols;
+    ASSERT_EQ(azimuth_column(x, y, cols), col) << yaw;
+    ++checked;
+  }
+  EXPECT_GT(checked, 197000);  // about 1.1 % lie within 2e-5 rad of an edge
+}
+
+}  // namespace
+}  // namespace lidar_slam
