@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -208,6 +209,29 @@ class Writer {
 void check_scenario(const Scenario& s, const std::string& name) {
   auto fail = [&](const std::string& message) { throw_input_error(name, -1, message); };
   if (s.path.waypoints.size() < 2) fail("path.waypoints needs at least two points");
+  for (std::size_t i = 1; i < s.path.waypoints.size(); ++i) {
+    const WaypointSpec& a = s.path.waypoints[i - 1];
+    const WaypointSpec& b = s.path.waypoints[i];
+    if (std::hypot(b.x - a.x, b.y - a.y) < 1e-6) {
+      fail("path.waypoints[" + std::to_string(i) + "] repeats the previous point");
+    }
+  }
+  // The terrain grid spans the waypoints' bounding box plus the sensor's reach; refuse
+  // sizes that would not fit in memory before any work is done.
+  if (!s.terrain.slopes.empty() || !s.terrain.waves.empty() || s.terrain.road_width > 0.0) {
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    for (const WaypointSpec& w : s.path.waypoints) {
+      x0 = std::min(x0, w.x), x1 = std::max(x1, w.x);
+      y0 = std::min(y0, w.y), y1 = std::max(y1, w.y);
+    }
+    const double margin = 2.0 * (s.sensor.max_range + 5.0);
+    const double nodes =
+        ((x1 - x0 + margin) / s.terrain.cell + 2.0) * ((y1 - y0 + margin) / s.terrain.cell + 2.0);
+    if (nodes > 16e6) {
+      fail("the terrain grid would need " + std::to_string(static_cast<long long>(nodes)) +
+           " nodes (more than 16 million); raise terrain.cell or shorten the path");
+    }
+  }
   if (!(s.sensor.min_range < s.sensor.max_range)) {
     fail("sensor.min_range must be below sensor.max_range");
   }

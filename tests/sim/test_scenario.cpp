@@ -82,6 +82,13 @@ TEST(Scenario, CrossFieldChecks) {
   EXPECT_NE(
       parse_error(std::string(kMinimal) + "start_time: yesterday\n").second.find("start_time"),
       std::string::npos);
+  EXPECT_NE(parse_error("path:\n  waypoints: [{x: 1.0, y: 2.0}, {x: 1.0, y: 2.0}]\n")
+                .second.find("repeats the previous point"),
+            std::string::npos);
+  EXPECT_NE(
+      parse_error(std::string(kMinimal) + "terrain:\n  cell: 0.05\n  waves: [{amplitude: 1.0}]\n")
+          .second.find("raise terrain.cell"),
+      std::string::npos);
   EXPECT_NE(
       parse_error(std::string(kMinimal) + "gps:\n  lost_stretches: [{start: 5.0, end: 2.0}]\n")
           .second.find("end must be after start"),
