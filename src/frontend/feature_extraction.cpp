@@ -164,8 +164,11 @@ Features extract_features(const RangeImage& image, const SegmentedCloud& cloud,
       // Entries [sp, ep) sorted by curvature; ep itself stays in place (LeGO's sort quirk).
       order.resize(static_cast<std::size_t>(ep - sp + 1));
       std::iota(order.begin(), order.end(), sp);
-      std::stable_sort(order.begin(), order.end() - 1, [&](int a, int b) {
-        return c.curvature[static_cast<std::size_t>(a)] < c.curvature[static_cast<std::size_t>(b)];
+      // Ties by position: the order std::stable_sort would give, without its buffer.
+      std::sort(order.begin(), order.end() - 1, [&](int a, int b) {
+        const float ca = c.curvature[static_cast<std::size_t>(a)];
+        const float cb = c.curvature[static_cast<std::size_t>(b)];
+        return ca != cb ? ca < cb : a < b;
       });
 
       int edges = 0;
