@@ -37,7 +37,7 @@ inline OxtsReference load_oxts_reference(const std::string& drive) {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Vector3d last_velocity = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < stamps.size(); ++i) {
-    char name[32];
+    char name[64];
     std::snprintf(name, sizeof name, "/oxts/data/%010zu.txt", i);
     std::ifstream in(drive + name);
     std::vector<double> v(30, 0.0);

@@ -1,10 +1,15 @@
 #pragma once
-// A k-d tree over feature points (pcl::KdTreeFLANN), built once per cloud and queried many
-// times. Keeps the cloud so callers can read the rows of the neighbours it returns.
-#include <pcl/kdtree/kdtree_flann.h>
-#include <pcl/point_types.h>
+// A k-d tree over feature points (FLANN's single k-d tree, exact search), built once per cloud
+// and queried many times. Keeps the cloud so callers can read the rows of the neighbours.
+//
+// FLANN is used directly rather than through pcl::KdTreeFLANN: Debian's libpcl_kdtree is
+// built with OpenMP, and its per-query parallel region cost about a third of the back end's
+// time on a loaded machine (perf: libgomp + futex wake-ups); FLANN's header-only code compiled
+// here runs the same search serially.
+#include <flann/flann.hpp>
 
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
 #include "lidar_slam/frontend/features.h"
@@ -31,7 +36,8 @@ class FeatureIndex {
 
   std::vector<Eigen::Vector3f> points_;
   std::vector<int> rows_;
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree_;
+  std::vector<float> coordinates_;  // n x 3, row-major, what FLANN indexes
+  std::unique_ptr<flann::Index<flann::L2_Simple<float>>> tree_;
 };
 
 }  // namespace lidar_slam

@@ -44,8 +44,8 @@ struct MappingOptions {
   /// cost grows with their number (HDL-64E gives ~17k less-flat points a sweep).
   double scan_corner_leaf = 0.4;  ///< metres
   double scan_surf_leaf = 1.0;    ///< metres
-  int max_iterations = 10;
-  int reassociate_every = 2;  ///< LM iterations between map correspondence searches
+  int max_iterations = 6;         ///< LeGO: 10; converges in 2-3 associations from odometry
+  int reassociate_every = 2;      ///< LM iterations between map correspondence searches
   int min_residuals = 50;
   double degeneracy_eigenvalue = 100.0;
 };

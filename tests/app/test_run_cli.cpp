@@ -1,0 +1,113 @@
+// `lidar_slam run` as a user calls it: exit codes, refusal to overwrite, determinism, SIGINT.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kDrive = std::string(LIDAR_SLAM_DATA_DIR) + "/kitti_2011_09_26_drive_0005";
+const std::string kConfig = std::string(LIDAR_SLAM_SOURCE_DIR) + "/configs/hdl64e_kitti.yaml";
+
+fs::path scratch(const std::string& name) {
+  const fs::path p =
+      fs::temp_directory_path() / ("lidar_slam_test_run_cli_" + std::to_string(getpid())) / name;
+  fs::remove_all(p);
+  return p;
+}
+
+int run(const std::string& args) {
+  const std::string cmd = std::string(LIDAR_SLAM_BINARY) + " run --quiet --config " + kConfig +
+                          " --input " + kDrive + " " + args + " 2>/dev/null";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::size_t lines(const fs::path& p) {
+  const std::string s = slurp(p);
+  return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
+}
+
+TEST(RunCli, SameInputTwiceGivesByteIdenticalTrajectories) {
+  const fs::path a = scratch("a");
+  const fs::path b = scratch("b");
+  ASSERT_EQ(run("--frames 0:25 --out " + a.string()), 0);
+  ASSERT_EQ(run("--frames 0:25 --out " + b.string()), 0);
+  EXPECT_EQ(lines(a / "trajectory.kitti"), 25U);
+  EXPECT_EQ(slurp(a / "trajectory.kitti"), slurp(b / "trajectory.kitti"));
+  EXPECT_EQ(slurp(a / "trajectory.tum"), slurp(b / "trajectory.tum"));
+  EXPECT_EQ(slurp(a / "config.yaml"), slurp(b / "config.yaml"));
+}
+
+TEST(RunCli, RefusesANonEmptyFolderUnlessForced) {
+  const fs::path out = scratch("busy");
+  fs::create_directories(out);
+  std::ofstream(out / "keep.txt") << "another run\n";
+  EXPECT_EQ(run("--frames 0:3 --out " + out.string()), 2);
+  EXPECT_FALSE(fs::exists(out / "run.json"));
+  EXPECT_EQ(run("--frames 0:3 --force --out " + out.string()), 0);
+  EXPECT_EQ(lines(out / "trajectory.kitti"), 3U);
+  EXPECT_TRUE(fs::exists(out / "keep.txt"));
+}
+
+TEST(RunCli, BadArgumentsAreUsageErrors) {
+  EXPECT_EQ(run("--frames 5:2 --out " + scratch("x").string()), 2);
+  EXPECT_EQ(run("--frames abc --out " + scratch("x").string()), 2);
+  EXPECT_EQ(run("--frames 500:600 --out " + scratch("x").string()), 2);
+  EXPECT_EQ(run("--ground nope --out " + scratch("x").string()), 2);
+}
+
+TEST(RunCli, SaveMapWritesAPcd) {
+  const fs::path out = scratch("map");
+  ASSERT_EQ(run("--frames 0:3 --save-map --out " + out.string()), 0);
+  const std::string pcd = slurp(out / "map.pcd");
+  EXPECT_NE(pcd.find("FIELDS x y z"), std::string::npos);
+  EXPECT_GT(pcd.size(), 1000U);
+}
+
+TEST(RunCli, SigintStopsAfterTheCurrentFrameAndMarksTheRunIncomplete) {
+  const fs::path out = scratch("interrupted");
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    dup2(devnull, 2);
+    execl(LIDAR_SLAM_BINARY, LIDAR_SLAM_BINARY, "run", "--quiet", "--config", kConfig.c_str(),
+          "--input", kDrive.c_str(), "--out", out.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Interrupt once the run is under way (the whole drive takes many seconds).
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  kill(child, SIGINT);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  std::ifstream in(out / "run.json");
+  const nlohmann::json run = nlohmann::json::parse(in);
+  EXPECT_EQ(run["complete"], false);
+  const std::size_t done = run["frames"].get<std::size_t>();
+  EXPECT_LT(done, 154U);
+  EXPECT_EQ(lines(out / "trajectory.kitti"), done);
+  for (const auto& entry : fs::directory_iterator(out)) {
+    EXPECT_NE(entry.path().extension(), ".part") << "left a temporary file " << entry.path();
+  }
+}
+
+}  // namespace
