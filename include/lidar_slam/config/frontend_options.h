@@ -30,7 +30,7 @@ struct RefinedGroundOptions {
   int min_cluster_size = 100;         ///< clusters with more points than this are ground
   /// Same-row neighbours further apart than this in height are not joined: a ring stepping
   /// from the floor onto a table top or a kerb sees a small slope over a long gap.
-  double max_height_step = 0.1;  ///< metres
+  double max_height_step = 0.05;  ///< metres
   /// Vertical neighbours further apart in height than this are not joined: at grazing angles
   /// the next ring can land many metres on, where a wall looks flat across the gap.
   double max_row_step = 0.5;  ///< metres
