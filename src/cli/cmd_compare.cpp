@@ -54,7 +54,7 @@ std::string command_line(const CLI::App* sub) {
   for (const CLI::Option* opt : sub->get_options()) {
     if (opt->count() == 0 || opt->get_name() == "--help") continue;
     line += " " + opt->get_name();
-    if (opt->get_type_size() != 0) {
+    if (opt->get_expected_max() != 0) {  // flags take no value
       for (const auto& v : opt->results()) line += " " + v;
     }
   }

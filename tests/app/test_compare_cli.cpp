@@ -1,0 +1,133 @@
+// `lidar_slam compare` end to end on a short simulated sequence: the files, determinism, and
+// the gate's exit code.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace lidar_slam {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code = -1;
+  std::string out;
+};
+
+CliRun run(const std::string& args, const fs::path& log) {
+  const std::string cmd =
+      std::string(LIDAR_SLAM_BINARY) + " " + args + " > " + log.string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  CliRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  r.out = text.str();
+  return r;
+}
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class CompareCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::path(::testing::TempDir()) / ("compare_cli_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    const CliRun sim =
+        run("simulate --scenario " + std::string(LIDAR_SLAM_SOURCE_DIR) +
+                "/data_samples/scenarios/demo.yaml --frames 20 --out " + (dir_ / "demo").string(),
+            dir_ / "sim.log");
+    sim_ok_ = sim.code == 0;
+    sim_log_ = sim.out;
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  void SetUp() override { ASSERT_TRUE(sim_ok_) << sim_log_; }
+
+  static std::string args(const std::string& out, const std::string& methods = "lego,gpf") {
+    const fs::path demo = dir_ / "demo";
+    return "compare --config " + (demo / "config.yaml").string() + " --input " + demo.string() +
+           " --gt-poses " + (demo / "poses.tum").string() + " --methods " + methods +
+           " --quiet --out " + (dir_ / out).string();
+  }
+  static fs::path dir_;
+  static bool sim_ok_;
+  static std::string sim_log_;
+};
+fs::path CompareCli::dir_;
+bool CompareCli::sim_ok_ = false;
+std::string CompareCli::sim_log_;
+
+TEST_F(CompareCli, WritesTheTablePlotsAndReportDeterministically) {
+  const char* const kStable[] = {"report.md",         "trajectories.svg", "error_over_distance.svg",
+                                 "lego/result.json",  "lego/errors.csv",  "gpf/result.json",
+                                 "gpf/trajectory.tum"};
+  // --force both times: the same command line (it is part of report.md), twice.
+  const CliRun a = run(args("a") + " --force", dir_ / "a.log");
+  ASSERT_EQ(a.code, 0) << a.out;
+  std::map<std::string, std::string> first;
+  for (const char* f : kStable) first[f] = slurp(dir_ / "a" / f);
+  const CliRun b = run(args("a") + " --force", dir_ / "b.log");
+  ASSERT_EQ(b.code, 0) << b.out;
+
+  const std::string csv = slurp(dir_ / "a" / "table.csv");
+  EXPECT_EQ(csv.rfind("method,distance_m,drift_m,drift_pct,horizontal_m,vertical_m,ate_rmse_m,"
+                      "hz,frames_matched,frames\n",
+                      0),
+            0u)
+      << csv;
+  EXPECT_NE(csv.find("\nlego,"), std::string::npos);
+  EXPECT_NE(csv.find("\ngpf,"), std::string::npos);
+  const std::string md = slurp(dir_ / "a" / "table.md");
+  EXPECT_NE(md.find("| METHOD | DISTANCE (m) | DRIFT (m) | PERCENTAGE |"), std::string::npos);
+  const auto table = nlohmann::json::parse(slurp(dir_ / "a" / "table.json"));
+  ASSERT_EQ(table.size(), 2u);
+  EXPECT_EQ(table[0]["method"], "lego");
+  EXPECT_GT(table[0]["distance_m"].get<double>(), 1.0);
+
+  // Everything but the wall-clock tables (and the run's own run.json) is byte-identical.
+  for (const char* f : kStable) {
+    EXPECT_FALSE(first[f].empty()) << f;
+    EXPECT_EQ(first[f], slurp(dir_ / "a" / f)) << f << " differs between runs";
+  }
+  const std::string svg = slurp(dir_ / "a" / "trajectories.svg");
+  EXPECT_NE(svg.find(">lego<"), std::string::npos);
+  EXPECT_NE(svg.find(">gpf<"), std::string::npos);
+  EXPECT_NE(svg.find("start / end"), std::string::npos);
+  const std::string report = slurp(dir_ / "a" / "report.md");
+  EXPECT_NE(report.find("[table.md](table.md)"), std::string::npos);
+  EXPECT_NE(report.find("![trajectories](trajectories.svg)"), std::string::npos);
+  const auto result = nlohmann::json::parse(slurp(dir_ / "a" / "lego" / "result.json"));
+  EXPECT_EQ(result["reference"]["kind"], "poses");
+  EXPECT_EQ(result["alignment"]["mode"], "origin");
+}
+
+TEST_F(CompareCli, GateExitsThreeNamingTheMethod) {
+  // Any real drift is above 0 %: both methods regress.
+  const CliRun r = run(args("gate") + " --max-drift-pct 0", dir_ / "gate.log");
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("REGRESSION: lego"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("REGRESSION: gpf"), std::string::npos) << r.out;
+}
+
+TEST_F(CompareCli, UnknownMethodIsAUsageError) {
+  const CliRun r = run(args("bad", "lego,best"), dir_ / "bad.log");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("best"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace lidar_slam
