@@ -12,9 +12,11 @@ doc="$here/docs/PERFORMANCE.md"
 one_core=""
 command -v taskset >/dev/null && one_core="taskset -c 0"
 
-cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release -DLIDAR_SLAM_BENCHMARKS=ON \
-  -DLIDAR_SLAM_TESTS=OFF >/dev/null
-cmake --build "$build" -j"$jobs" >/dev/null
+cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release -DLIDAR_SLAM_BENCHMARKS=ON >/dev/null
+targets="lidar_slam"
+for src in "$here"/tests/bench/*.cpp; do targets="$targets $(basename "$src" .cpp)"; done
+# shellcheck disable=SC2086
+cmake --build "$build" -j"$jobs" --target $targets >/dev/null
 bash "$here/../shared/data/unpack.sh" "$build/data" >/dev/null
 rm -rf "$out" && mkdir -p "$out"
 
