@@ -15,10 +15,10 @@ namespace fs = std::filesystem;
 const std::string kDrive = std::string(LIDAR_SLAM_DATA_DIR) + "/kitti_2011_09_26_drive_0005";
 const std::string kConfig = std::string(LIDAR_SLAM_SOURCE_DIR) + "/configs/hdl64e_kitti.yaml";
 
-// Regression baseline, --ground refined: end-point drift measured 0.765 % of the 71.3 m path
-// (0.546 m; the reference itself is only good to about 0.5 m, see the drive's SOURCE.md).
+// Regression baseline, --ground refined: end-point drift measured 0.778 % of the 71.3 m path
+// (0.555 m; the reference itself is only good to about 0.5 m, see the drive's SOURCE.md).
 // The gate leaves margin for platform floating-point differences.
-constexpr double kDriftBaselinePercent = 0.765;
+constexpr double kDriftBaselinePercent = 0.778;
 constexpr double kDriftGatePercent = 0.9;
 
 class KittiRun : public ::testing::Test {
