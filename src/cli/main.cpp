@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   CLI::App app{"lidar_slam: run, score and compare LiDAR SLAM with different ground extractors"};
   app.set_version_flag("--version", std::string("lidar_slam ") + LIDAR_SLAM_VERSION);
   app.require_subcommand(1);
+  // Every option's default shows in --help, for the subcommands too (they inherit this).
+  app.option_defaults()->always_capture_default();
   app.footer(
       "Examples:\n"
       "  lidar_slam simulate --scenario data_samples/scenarios/demo.yaml --out demo\n"
