@@ -130,12 +130,13 @@ CompareOutcome run_compare(const Config& config, const CompareRequest& request) 
   }
   write_text_file((dir / "report.md").string(),
                   compare_report_markdown(named, out.rows, out.gate, ctx));
+  write_text_file((dir / "config.yaml").string(), dump_config(config));
 
   summary << drift_table_markdown(out.rows, true) << "\n";
   for (const MethodRun& m : out.runs) summary << summarize(m.method, m.result);
   summary << summarize_gate(out.gate) << "wrote " << request.out_dir
           << "/{table.md, table.csv, table.json, trajectories.svg, error_over_distance.svg, "
-             "report.md}\n";
+             "report.md, config.yaml}\n";
   out.summary = summary.str();
   return out;
 }

@@ -226,6 +226,7 @@ EvalOutcome run_eval(const Config& config, const EvalRequest& request) {
     const NamedResult named{request.method, &out.result};
     const std::string title = "eval: " + fs::path(request.trajectory).filename().string();
     write_result_files(request.out_dir, named, out.gate, title);
+    write_text_file((fs::path(request.out_dir) / "config.yaml").string(), dump_config(config));
     ReportContext ctx;
     ctx.title = title;
     ctx.command_line = request.command_line;
@@ -245,7 +246,7 @@ EvalOutcome run_eval(const Config& config, const EvalRequest& request) {
     write_text_file((fs::path(request.out_dir) / "report.md").string(),
                     eval_report_markdown(named, out.gate, ctx));
     summary << "wrote " << request.out_dir << "/{result.json, errors.csv, report.md, "
-            << "trajectories.svg, error_over_distance.svg}\n";
+            << "trajectories.svg, error_over_distance.svg, config.yaml}\n";
   }
   out.summary = summary.str();
   return out;

@@ -96,6 +96,7 @@ GroundSummary run_ground_job(const Config& config, const GroundRequest& request)
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw_input_error(request.out_dir, -1, "cannot create the folder: " + ec.message());
+  write_file(out_dir / "config.yaml", dump_config(config));
 
   for (std::size_t i = first; i < end; ++i) {
     const Scan scan = source.read(i);

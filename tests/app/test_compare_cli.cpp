@@ -72,9 +72,9 @@ bool CompareCli::sim_ok_ = false;
 std::string CompareCli::sim_log_;
 
 TEST_F(CompareCli, WritesTheTablePlotsAndReportDeterministically) {
-  const char* const kStable[] = {"report.md",         "trajectories.svg", "error_over_distance.svg",
-                                 "lego/result.json",  "lego/errors.csv",  "gpf/result.json",
-                                 "gpf/trajectory.tum"};
+  const char* const kStable[] = {
+      "report.md",       "trajectories.svg", "error_over_distance.svg", "lego/result.json",
+      "lego/errors.csv", "gpf/result.json",  "gpf/trajectory.tum",      "config.yaml"};
   // --force both times: the same command line (it is part of report.md), twice.
   const CliRun a = run(args("a") + " --force", dir_ / "a.log");
   ASSERT_EQ(a.code, 0) << a.out;

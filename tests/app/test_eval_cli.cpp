@@ -74,8 +74,8 @@ TEST_F(EvalCli, WritesResultsWithTheRequiredFields) {
   const CliRun r = run(base_ + "--method lego --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("1.000 %"), std::string::npos) << r.out;
-  for (const char* f :
-       {"result.json", "errors.csv", "report.md", "trajectories.svg", "error_over_distance.svg"}) {
+  for (const char* f : {"result.json", "errors.csv", "report.md", "trajectories.svg",
+                        "error_over_distance.svg", "config.yaml"}) {
     EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
   }
   const auto j = read_json(out / "result.json");

@@ -61,7 +61,7 @@ TEST(GroundJob, OffroadAtvRefinedIsMorePreciseThanLegoAtComparableRecall) {
   EXPECT_GT(refined.precision, lego.precision);
   EXPECT_GT(refined.recall, lego.recall - 0.05);
   for (const char* f : {"table.md", "table.csv", "table.json", "frames.csv", "ground_refined.ply",
-                        "range_image_lego.png"}) {
+                        "range_image_lego.png", "config.yaml"}) {
     EXPECT_TRUE(fs::exists(seq / "ground" / f)) << f;
   }
   // Same input, byte-identical tables.
