@@ -25,7 +25,9 @@ struct CliRun {
 };
 
 CliRun run(const std::string& args) {
-  const std::string log = ::testing::TempDir() + "/eval_cli_output.txt";
+  // One log per process: CTest runs the tests of this file in parallel processes.
+  const std::string log =
+      ::testing::TempDir() + "/eval_cli_output_" + std::to_string(::getpid()) + ".txt";
   const std::string cmd = std::string(LIDAR_SLAM_BINARY) + " " + args + " > " + log + " 2>&1";
   const int status = std::system(cmd.c_str());
   CliRun r;
