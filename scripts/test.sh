@@ -35,6 +35,6 @@ if [[ "${LIDAR_SLAM_SKIP_SANITIZERS:-0}" != 1 ]]; then
   cmake --build "$asan" -j"$(nproc)" "${targets[@]}"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir "$asan" --output-on-failure -j2 --timeout 1200 \
-    -L '^(common|config|io|eval|frontend|sim)$'
+    -L '^(common|config|io|eval|frontend|sim)$' -E '^CliSimulate\.'  # CLI tests need the binary
 fi
 stage "all tests passed"
