@@ -1,5 +1,5 @@
 # Velodyne VLP-16 (Puck), 16 beams -15..+15 deg, 10 Hz, 0.2 deg azimuth steps.
-# Every key not given here keeps its documented default (see docs/CONFIG.md or the
+# Every key not given here keeps its documented default (include/lidar_slam/config/, or the
 # config.yaml written into every results folder).
 sensor:
   name: VLP-16
