@@ -10,107 +10,13 @@
 #include <vector>
 
 #include "lidar_slam/common/error.h"
+#include "lidar_slam/config/yaml_reader.h"
 
 namespace lidar_slam {
 namespace {
 
-// yaml-cpp marks are 0-based; people count lines from 1.
-std::int64_t line_of(const YAML::Node& node) { return node.Mark().line + 1; }
-
-template <class T>
-const char* type_name() {
-  if constexpr (std::is_same_v<T, bool>) return "a boolean";
-  if constexpr (std::is_same_v<T, int>) return "an integer";
-  if constexpr (std::is_same_v<T, double>) return "a number";
-  if constexpr (std::is_same_v<T, std::string>) return "a string";
-  return "a list of numbers";
-}
-
-/// Reads the fields of one YAML map into an options struct, rejecting anything it does not
-/// know, so a misspelt key fails loudly instead of silently keeping its default.
-class YamlReader {
- public:
-  YamlReader(const YAML::Node& map, std::string file, std::string prefix)
-      : map_(map), file_(std::move(file)), prefix_(std::move(prefix)) {}
-
-  template <class T>
-  void field(const char* key, T& value, const char* /*doc*/, double min = -1e300,
-             double max = 1e300) {
-    YAML::Node node = map_[key];
-    if (!node) return;
-    seen_.insert(key);
-    const std::string name = prefix_ + key;
-    if constexpr (std::is_same_v<T, std::vector<double>>) {
-      if (!node.IsSequence()) fail(node, "'" + name + "' must be a list of numbers");
-      std::vector<double> out;
-      for (const auto& item : node) out.push_back(scalar<double>(item, name + "[]"));
-      value = out;
-    } else {
-      value = scalar<T>(node, name);
-      if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
-        if (static_cast<double>(value) < min || static_cast<double>(value) > max) {
-          std::ostringstream msg;
-          msg << "'" << name << "' = " << value << " is out of range [" << min << ", " << max
-              << "]";
-          fail(node, msg.str());
-        }
-      }
-    }
-  }
-
-  template <class S>
-  void section(const char* key, S& sub, const char* /*doc*/) {
-    YAML::Node node = map_[key];
-    if (!node) return;
-    seen_.insert(key);
-    if (node.IsNull()) return;
-    if (!node.IsMap()) fail(node, "'" + prefix_ + key + "' must be a map of keys");
-    YamlReader child(node, file_, prefix_ + key + ".");
-    visit(child, sub);
-    child.reject_unknown();
-  }
-
-  void reject_unknown() const {
-    for (const auto& kv : map_) {
-      // A flow map or list used as a key ("{a: 1}: 2") has no name to compare or print.
-      if (!kv.first.IsScalar()) fail(kv.first, "keys in '" + prefix_ + "' must be plain names");
-      const std::string key = kv.first.as<std::string>();
-      if (!seen_.count(key)) fail(kv.first, "unknown key '" + prefix_ + key + "'");
-    }
-  }
-
- private:
-  template <class T>
-  T scalar(const YAML::Node& node, const std::string& name) const {
-    if (!node.IsScalar()) fail(node, "'" + name + "' must be " + type_name<T>());
-    try {
-      if constexpr (std::is_same_v<T, int>) {
-        // yaml-cpp would accept 2.5 as int 2 on some versions; be strict.
-        const std::string text = node.Scalar();
-        long long parsed = 0;
-        auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), parsed);
-        if (ec != std::errc() || ptr != text.data() + text.size() || parsed < INT32_MIN ||
-            parsed > INT32_MAX) {
-          throw YAML::BadConversion(node.Mark());
-        }
-        return static_cast<int>(parsed);
-      } else {
-        return node.as<T>();
-      }
-    } catch (const YAML::BadConversion&) {
-      fail(node, "'" + name + "' must be " + type_name<T>() + ", got '" + node.Scalar() + "'");
-    }
-  }
-
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const {
-    throw_input_error(file_, line_of(node), message);
-  }
-
-  YAML::Node map_;
-  std::string file_;
-  std::string prefix_;
-  std::set<std::string> seen_;
-};
+using yaml::line_of;
+using yaml::YamlReader;
 
 std::string format_number(double value) {
   char buffer[64];
