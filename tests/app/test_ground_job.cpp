@@ -2,6 +2,8 @@
 // its error handling.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -18,7 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path simulate(const std::string& scenario, int frames) {
-  const fs::path out = fs::temp_directory_path() / ("ground_job_" + scenario);
+  // One folder per test process: CTest runs tests in parallel.
+  const fs::path out = fs::temp_directory_path() / ("ground_job_" + scenario + "_" + std::to_string(::getpid()));
   const std::string cmd = std::string(LIDAR_SLAM_BINARY) + " simulate --scenario " +
                           LIDAR_SLAM_SOURCE_DIR + "/data_samples/scenarios/" + scenario +
                           ".yaml --frames " + std::to_string(frames) + " --out " + out.string() +

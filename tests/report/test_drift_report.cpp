@@ -1,6 +1,7 @@
 #include "lidar_slam/report/drift_report.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -70,7 +71,7 @@ TEST(DriftReport, ReportNamesAlignmentReferenceAndGate) {
 
 TEST(DriftReport, UnwritablePathIsAnInputError) {
   EXPECT_THROW(write_text_file("/nonexistent-dir/x.md", "x"), Error);
-  const std::string path = ::testing::TempDir() + "/drift_report_test.txt";
+  const std::string path = ::testing::TempDir() + "/drift_report_test_" + std::to_string(::getpid()) + ".txt";
   write_text_file(path, "abc\n");
   std::ifstream in(path);
   std::string text;

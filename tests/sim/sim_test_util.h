@@ -1,5 +1,7 @@
 #pragma once
 // Helpers shared by the simulator tests.
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -15,9 +17,10 @@ inline std::string scenario_path(const std::string& name) {
 
 inline Scenario load_sample(const std::string& name) { return load_scenario(scenario_path(name)); }
 
-/// A fresh folder under the test temp dir (removed first if a previous run left it).
+/// A fresh folder under the test temp dir, one per test process (CTest runs tests in
+/// parallel, and two tests may ask for the same name); removed first if a run left it.
 inline std::string fresh_dir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / ("sim_" + name);
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / ("sim_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   return dir.string();
 }
