@@ -12,5 +12,5 @@ ground:
   method: refined
   lego: {ground_scan_index: 20, sensor_mount_angle_deg: 0.0, slope_threshold_deg: 10.0}
   refined: {seed_row_fraction: 0.25, angle_threshold_deg: 10.0, min_cluster_size: 100,
-            max_height_step: 0.05, max_row_step: 0.5}
+            max_height_step: 0.05, max_row_step: 0.5, wall_angle_deg: 45.0}
   gpf: {sensor_height: 1.5}

@@ -15,7 +15,7 @@ ground:
   method: refined
   lego: {ground_scan_index: 50, sensor_mount_angle_deg: 0.0, slope_threshold_deg: 10.0}
   refined: {seed_row_fraction: 0.25, angle_threshold_deg: 10.0, min_cluster_size: 100,
-            max_height_step: 0.05, max_row_step: 0.5}
+            max_height_step: 0.05, max_row_step: 0.5, wall_angle_deg: 45.0}
   gpf: {segments: 3, iterations: 3, num_lpr: 20, seed_threshold: 0.4, distance_threshold: 0.2,
         sensor_height: 1.73}
 odometry:

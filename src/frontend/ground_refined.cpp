@@ -17,7 +17,8 @@ class JoinRule {
       : image_(image),
         tan_threshold_(static_cast<float>(std::tan(options.angle_threshold_deg * kDegToRad))),
         max_height_step_(static_cast<float>(options.max_height_step)),
-        max_row_step_(static_cast<float>(options.max_row_step)) {}
+        max_row_step_(static_cast<float>(options.max_row_step)),
+        tan_wall_(static_cast<float>(std::tan(options.wall_angle_deg * kDegToRad))) {}
 
   /// The segment between two cells rises less than the angle threshold from the horizontal.
   bool flat(int a, int b) const {
@@ -36,21 +37,26 @@ class JoinRule {
   /// would let the ground leak sideways onto the base ring of every wall; the cell below a
   /// wall's base ring is the floor in front of it.
   bool join_same_row(int from, int to, int row, int col) const {
-    const Eigen::Vector3f d = point(to) - point(from);
     // No angle test between the two: neighbours in a row can be millimetres apart, where
     // range noise alone makes any angle.
-    if (std::abs(d.z()) > max_height_step_) return false;
+    if (std::abs(point(to).z() - point(from).z()) > max_height_step_) return false;
     if (row > 0 && image_.valid(image_.index(row - 1, col))) {
       return flat(image_.index(row - 1, col), to);
     }
-    // Nothing below: refuse only a vertical face, a steep cell above at the same horizontal
-    // distance (the floor beside a wall has the wall above it too, but farther out).
-    if (row + 1 < image_.rows && image_.valid(image_.index(row + 1, col))) {
-      const int above = image_.index(row + 1, col);
-      const Eigen::Vector3f up = point(above) - point(to);
-      if (!flat(to, above) && std::hypot(up.x(), up.y()) < max_height_step_) return false;
-    }
     return true;
+  }
+
+  /// The cell above (next row, same column) rises from this one more steeply than the wall
+  /// angle: this cell is the foot of a vertical surface. The lowest centimetres of a wall are
+  /// level with the floor in front of it, so every join test from the floor accepts them
+  /// (measured on indoor_corridor: 99 % of refined's false ground had such a cell above it);
+  /// the beam above, landing on the wall almost straight above, is what tells them apart.
+  bool foot_of_wall(int cell, int row, int col) const {
+    if (row + 1 >= image_.rows) return false;
+    const int above = image_.index(row + 1, col);
+    if (!image_.valid(above)) return false;
+    const Eigen::Vector3f up = point(above) - point(cell);
+    return up.z() > tan_wall_ * std::hypot(up.x(), up.y());
   }
 
  private:
@@ -62,6 +68,7 @@ class JoinRule {
   float tan_threshold_;
   float max_height_step_;
   float max_row_step_;
+  float tan_wall_;
 };
 
 }  // namespace
@@ -83,6 +90,7 @@ GroundLabels RefinedGroundExtractor::extract(const RangeImage& image) const {
     for (int seed_col = 0; seed_col < image.cols; ++seed_col) {
       const int seed = image.index(seed_row, seed_col);
       if (!image.valid(seed) || visited[static_cast<std::size_t>(seed)]) continue;
+      if (rule.foot_of_wall(seed, seed_row, seed_col)) continue;
       visited[static_cast<std::size_t>(seed)] = 1;
       cluster.clear();
       cluster.push_back(seed);
@@ -94,6 +102,11 @@ GroundLabels RefinedGroundExtractor::extract(const RangeImage& image) const {
         auto try_join = [&](int to_row, int to_col, bool vertical) {
           const int to = image.index(to_row, to_col);
           if (visited[static_cast<std::size_t>(to)] || !image.valid(to)) return;
+          // Never ground, whichever neighbour reaches it.
+          if (rule.foot_of_wall(to, to_row, to_col)) {
+            visited[static_cast<std::size_t>(to)] = 1;
+            return;
+          }
           const bool joined = vertical ? rule.join_vertical(cell, to)
                                        : rule.join_same_row(cell, to, to_row, to_col);
           if (!joined) return;

@@ -21,7 +21,8 @@ namespace fs = std::filesystem;
 
 fs::path simulate(const std::string& scenario, int frames) {
   // One folder per test process: CTest runs tests in parallel.
-  const fs::path out = fs::temp_directory_path() / ("ground_job_" + scenario + "_" + std::to_string(::getpid()));
+  const fs::path out =
+      fs::temp_directory_path() / ("ground_job_" + scenario + "_" + std::to_string(::getpid()));
   const std::string cmd = std::string(LIDAR_SLAM_BINARY) + " simulate --scenario " +
                           LIDAR_SLAM_SOURCE_DIR + "/data_samples/scenarios/" + scenario +
                           ".yaml --frames " + std::to_string(frames) + " --out " + out.string() +
@@ -76,16 +77,17 @@ TEST(GroundJob, OffroadAtvRefinedIsMorePreciseThanLegoAtComparableRecall) {
   EXPECT_EQ(a, b);
 }
 
-TEST(GroundJob, IndoorCorridorFiguresArePrinted) {
-  // The corridor's first 60 frames: walls and floor only. Measured: refined is not more
-  // precise than lego here (see the printed figures and docs/ALGORITHMS.md); both must find
-  // most of the floor with few mistakes.
+TEST(GroundJob, IndoorCorridorRefinedIsMorePreciseThanLegoAtComparableRecall) {
+  // The corridor's first 60 frames: walls and floor only. The walls' lowest centimetres are
+  // level with the floor; refined's wall-foot rule keeps them out of the ground.
   const GroundSummary s = score(simulate("indoor_corridor", 60));
   print("indoor_corridor", s);
-  for (const char* name : {"lego", "refined"}) {
-    EXPECT_GT(method(s, name).precision, 0.85) << name;
-    EXPECT_GT(method(s, name).recall, 0.7) << name;
-  }
+  ASSERT_TRUE(s.labelled);
+  const auto& lego = method(s, "lego");
+  const auto& refined = method(s, "refined");
+  EXPECT_EQ(refined.frames, 60U);
+  EXPECT_GT(refined.precision, lego.precision);
+  EXPECT_GT(refined.recall, lego.recall - 0.05);
 }
 
 TEST(GroundJob, BadRequestsAreUsageOrInputErrors) {

@@ -206,6 +206,35 @@ TEST(Ground, RefinedRejectsSmallFlatPatchesInTheSeedRows) {
   EXPECT_EQ(refined.floor_as_ground, refined.floor_cells);
 }
 
+TEST(Ground, RefinedStopsAtTheFootOfCorridorWalls) {
+  // indoor_corridor's geometry: a VLP-16 0.6 m up, pitched 10 deg nose down, between walls
+  // 1.3 m to each side. Where a ring crosses from the floor onto a wall, its first wall cells
+  // are millimetres above the floor: level with it along the ring and from the ring below.
+  SensorOptions sensor = test::vlp16_on_mast(10.0);
+  sensor.mount.z = 0.6;
+  Scene scene;
+  scene.boxes.push_back({{-30.F, 1.3F, 0.F}, {30.F, 1.4F, 2.7F}});
+  scene.boxes.push_back({{-30.F, -1.4F, 0.F}, {30.F, -1.3F, 2.7F}});
+  const test::SyntheticScan s = test::simulate(sensor, scene);
+  const RangeImage image = project_scan(s.scan, sensor);
+  const std::vector<int> surfaces = test::cell_surfaces(image, s);
+
+  GroundOptions ground;
+  const Counts refined = count(image, surfaces, run("refined", sensor, image, ground), 0);
+  ground.refined.wall_angle_deg = 90.0;  // the wall-foot rule off
+  const Counts without_rule = count(image, surfaces, run("refined", sensor, image, ground), 0);
+  const Counts lego = count(image, surfaces, run("lego", sensor, image, ground), 0);
+  std::printf(
+      "corridor: %d floor cells; wall cells as ground: refined %d, without the wall-foot "
+      "rule %d, lego %d; floor found: refined %d, lego %d\n",
+      refined.floor_cells, refined.other_as_ground, without_rule.other_as_ground,
+      lego.other_as_ground, refined.floor_as_ground, lego.floor_as_ground);
+  EXPECT_GT(without_rule.other_as_ground, 20);  // the scene does reach the wall's foot
+  EXPECT_EQ(refined.other_as_ground, 0);
+  // Only floor cells in the corner, with the wall straight above them, are given up.
+  EXPECT_GT(refined.floor_as_ground, refined.floor_cells * 95 / 100);
+}
+
 TEST(Ground, LegoOverwriteQuirkResetsLowerCellOfAnIncompletePair) {
   // Three rows in one column: rows 0 and 1 on the floor, row 2 empty.
   SensorOptions sensor;

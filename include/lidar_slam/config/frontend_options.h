@@ -34,6 +34,10 @@ struct RefinedGroundOptions {
   /// Vertical neighbours further apart in height than this are not joined: at grazing angles
   /// the next ring can land many metres on, where a wall looks flat across the gap.
   double max_row_step = 0.5;  ///< metres
+  /// A cell whose upper neighbour (next row, same column) rises from it more steeply than this
+  /// is the foot of a wall, never ground: the lowest centimetres of a wall are level with the
+  /// floor, so only the beam above tells them apart.
+  double wall_angle_deg = 45.0;
 };
 
 template <class V>
@@ -47,6 +51,8 @@ void visit(V& v, RefinedGroundOptions& o) {
           0.0, 10.0);
   v.field("max_row_step", o.max_row_step, "metres, max height step between vertical neighbours",
           0.0, 100.0);
+  v.field("wall_angle_deg", o.wall_angle_deg, "a steeper rise to the cell above is a wall's foot",
+          0.0, 90.0);
 }
 
 /// Zermas et al. 2017 ground plane fitting (reference section 7).
