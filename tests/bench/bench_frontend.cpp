@@ -152,24 +152,74 @@ BENCHMARK_CAPTURE(BM_FrontEnd_HDL64, refined, std::string("refined"))
 BENCHMARK_CAPTURE(BM_FrontEnd_HDL64, gpf, std::string("gpf"))->Unit(benchmark::kMillisecond);
 
 /// A VLP-16 in a 20 x 12 m room with a few boxes, ray-cast in memory.
-void BM_FrontEnd_VLP16(benchmark::State& state, const std::string& method) {
+struct Vlp16Room {
   Config config;  // defaults are the VLP-16
-  config.sensor.mount.z = 0.7;
-  config.ground.gpf.sensor_height = 0.7;
-  test::Scene scene;
-  scene.boxes = {{{-10.F, -6.F, -1.F}, {10.F, -5.9F, 3.F}},  // walls
-                 {{-10.F, 5.9F, -1.F}, {10.F, 6.F, 3.F}},   {{9.9F, -6.F, -1.F}, {10.F, 6.F, 3.F}},
-                 {{-10.F, -6.F, -1.F}, {-9.9F, 6.F, 3.F}},  {{3.F, 1.F, 0.F}, {4.F, 2.F, 0.8F}},
-                 {{-5.F, -3.F, 0.F}, {-3.F, -2.F, 1.5F}}};
-  const Scan scan = test::simulate(config.sensor, scene).scan;
-  const FrontEnd front_end(config, method);
-  for (auto _ : state) benchmark::DoNotOptimize(front_end.process(scan));
-  state.counters["points"] = static_cast<double>(scan.points.size());
+  Scan scan;
+  Vlp16Room() {
+    config.sensor.mount.z = 0.7;
+    config.ground.gpf.sensor_height = 0.7;
+    scan = test::simulate(config.sensor, test::room_scene()).scan;
+  }
+};
+
+const Vlp16Room& vlp16_room() {
+  static const Vlp16Room room;
+  return room;
+}
+
+void BM_FrontEnd_VLP16(benchmark::State& state, const std::string& method) {
+  const Vlp16Room& room = vlp16_room();
+  const FrontEnd front_end(room.config, method);
+  for (auto _ : state) benchmark::DoNotOptimize(front_end.process(room.scan));
+  state.counters["points"] = static_cast<double>(room.scan.points.size());
 }
 BENCHMARK_CAPTURE(BM_FrontEnd_VLP16, lego, std::string("lego"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FrontEnd_VLP16, refined, std::string("refined"))
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FrontEnd_VLP16, gpf, std::string("gpf"))->Unit(benchmark::kMillisecond);
+
+/// The VLP-16 stages one by one (refined ground), to see where the full front end spends.
+void BM_Projection_VLP16(benchmark::State& state) {
+  const Vlp16Room& room = vlp16_room();
+  for (auto _ : state) benchmark::DoNotOptimize(project_scan(room.scan, room.config.sensor));
+}
+BENCHMARK(BM_Projection_VLP16)->Unit(benchmark::kMillisecond);
+
+void BM_Ground_VLP16(benchmark::State& state, const std::string& method) {
+  const Vlp16Room& room = vlp16_room();
+  const RangeImage image = project_scan(room.scan, room.config.sensor);
+  const auto extractor = make_ground_extractor(method, room.config.ground, room.config.sensor);
+  for (auto _ : state) benchmark::DoNotOptimize(extractor->extract(image));
+}
+BENCHMARK_CAPTURE(BM_Ground_VLP16, lego, std::string("lego"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Ground_VLP16, refined, std::string("refined"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Ground_VLP16, gpf, std::string("gpf"))->Unit(benchmark::kMillisecond);
+
+void BM_Segmentation_VLP16(benchmark::State& state) {
+  const Vlp16Room& room = vlp16_room();
+  const RangeImage image = project_scan(room.scan, room.config.sensor);
+  const GroundLabels ground =
+      make_ground_extractor("refined", room.config.ground, room.config.sensor)->extract(image);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(segment_image(image, ground, room.config.segmentation,
+                                           room.config.ground.lego.ground_scan_index));
+  }
+}
+BENCHMARK(BM_Segmentation_VLP16)->Unit(benchmark::kMillisecond);
+
+void BM_Features_VLP16(benchmark::State& state) {
+  const Vlp16Room& room = vlp16_room();
+  const RangeImage image = project_scan(room.scan, room.config.sensor);
+  const SegmentedCloud cloud = segment_image(
+      image,
+      make_ground_extractor("refined", room.config.ground, room.config.sensor)->extract(image),
+      room.config.segmentation, room.config.ground.lego.ground_scan_index);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        extract_features(image, cloud, room.config.features, room.config.sensor.scan_period));
+  }
+}
+BENCHMARK(BM_Features_VLP16)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace lidar_slam

@@ -111,6 +111,17 @@ inline SensorOptions vlp16_on_mast(double pitch_deg = 0.0) {
   return sensor;
 }
 
+/// A 20 x 12 m room with walls up to 3 m (floor at z = 0) and two boxes: a whole sweep with
+/// floor, walls, corners and occlusions, for benchmarks and output-pinning tests.
+inline Scene room_scene() {
+  Scene scene;
+  scene.boxes = {{{-10.F, -6.F, -1.F}, {10.F, -5.9F, 3.F}},  // walls
+                 {{-10.F, 5.9F, -1.F}, {10.F, 6.F, 3.F}},   {{9.9F, -6.F, -1.F}, {10.F, 6.F, 3.F}},
+                 {{-10.F, -6.F, -1.F}, {-9.9F, 6.F, 3.F}},  {{3.F, 1.F, 0.F}, {4.F, 2.F, 0.8F}},
+                 {{-5.F, -3.F, 0.F}, {-3.F, -2.F, 1.5F}}};
+  return scene;
+}
+
 /// The surface behind each range-image cell (-1 where the cell is empty).
 inline std::vector<int> cell_surfaces(const RangeImage& image, const SyntheticScan& s) {
   std::vector<int> out(image.range.size(), -1);
