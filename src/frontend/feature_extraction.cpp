@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <numeric>
 
 namespace lidar_slam {
 namespace {
@@ -13,17 +12,16 @@ namespace {
 /// other for occlusion tests and pick suppression.
 constexpr int kColumnGap = 10;
 
-/// The per-entry state LeGO-LOAM keeps while picking features.
-struct Candidates {
-  std::vector<float> curvature;
-  std::vector<std::uint8_t> picked;
-  std::vector<std::int8_t> label;  // 2 sharp, 1 less sharp, -1 flat, 0 none
-};
+/// std::floor to an integer, without the library call (voxel keys take three per point).
+std::int64_t floor_index(double v) {
+  const auto i = static_cast<std::int64_t>(v);
+  return i - (v < static_cast<double>(i) ? 1 : 0);
+}
 
-Candidates score(const SegmentedCloud& cloud, const FeatureOptions& options) {
+/// LeGO-LOAM's per-entry state: curvature, and which entries cannot be picked.
+void score(const SegmentedCloud& cloud, const FeatureOptions& options, FeatureBuffers& c) {
   const auto& pts = cloud.points;
   const int n = static_cast<int>(pts.size());
-  Candidates c;
   c.curvature.assign(pts.size(), 0.F);
   // Entries without a full window are never features (LeGO leaves them stale).
   c.picked.assign(pts.size(), 1);
@@ -57,11 +55,10 @@ Candidates score(const SegmentedCloud& cloud, const FeatureOptions& options) {
     // Surfaces nearly parallel to the beam.
     if (diff1 > ratio * d1 && diff2 > ratio * d1) c.picked[static_cast<std::size_t>(i)] = 1;
   }
-  return c;
 }
 
 /// After a pick, its neighbours within 5 entries are taken out, up to a column jump.
-void suppress_neighbours(const SegmentedCloud& cloud, int index, Candidates& c) {
+void suppress_neighbours(const SegmentedCloud& cloud, int index, FeatureBuffers& c) {
   const auto& pts = cloud.points;
   const int n = static_cast<int>(pts.size());
   for (int l = 1; l <= 5 && index + l < n; ++l) {
@@ -78,6 +75,42 @@ void suppress_neighbours(const SegmentedCloud& cloud, int index, Candidates& c) 
     }
     c.picked[static_cast<std::size_t>(index + l)] = 1;
   }
+}
+
+/// LeGO-LOAM sorts a sub-region's entries [sp, ep) by curvature (ep itself stays last, its
+/// sort quirk) and walks that order backwards for edges and forwards for flats, skipping
+/// entries that cannot be picked. Only the entries that can be are ordered here: non-ground
+/// above the edge threshold, in LeGO's backward order, and ground below the surface
+/// threshold, in its forward order. Curvature ties go by position, as std::stable_sort would.
+void order_region(const SegmentedCloud& cloud, const FeatureBuffers& c,
+                  const FeatureOptions& options, int sp, int ep, std::vector<int>& edges,
+                  std::vector<int>& flats) {
+  const auto& pts = cloud.points;
+  auto is_edge = [&](int i) {
+    const auto u = static_cast<std::size_t>(i);
+    return !pts[u].ground && c.curvature[u] > options.edge_threshold;
+  };
+  auto is_flat = [&](int i) {
+    const auto u = static_cast<std::size_t>(i);
+    return pts[u].ground && c.curvature[u] < options.surf_threshold;
+  };
+  edges.clear();
+  flats.clear();
+  for (int i = sp; i < ep; ++i) {
+    if (is_edge(i)) edges.push_back(i);
+    if (is_flat(i)) flats.push_back(i);
+  }
+  auto curvature_then_position = [&](int a, int b) {
+    const float ca = c.curvature[static_cast<std::size_t>(a)];
+    const float cb = c.curvature[static_cast<std::size_t>(b)];
+    return ca != cb ? ca < cb : a < b;
+  };
+  std::sort(edges.begin(), edges.end(),
+            [&](int a, int b) { return curvature_then_position(b, a); });
+  std::sort(flats.begin(), flats.end(), curvature_then_position);
+  // The unsorted last entry comes first walking backwards, last walking forwards.
+  if (is_edge(ep)) edges.insert(edges.begin(), ep);
+  if (is_flat(ep)) flats.push_back(ep);
 }
 
 }  // namespace
@@ -102,39 +135,55 @@ FeatureCloud voxel_filter(const FeatureCloud& cloud, double leaf) {
   if (leaf <= 0.0 || cloud.empty()) return cloud;
   const double inverse = 1.0 / leaf;
   // One sortable integer per point: voxel indices (z, y, x) offset to be non-negative and
-  // packed 21 bits each (pcl::VoxelGrid's order, z slowest), point index as tie-break.
-  // The grid is aligned to multiples of the leaf, as in PCL.
+  // packed 21 bits each (pcl::VoxelGrid's order, z slowest). The grid is aligned to
+  // multiples of the leaf, as in PCL.
   Eigen::Vector3d low = cloud.front().p.cast<double>();
   for (const FeaturePoint& f : cloud) low = low.cwiseMin(f.p.cast<double>());
-  low = (low * inverse).array().floor().matrix();
-  struct Entry {
-    std::uint64_t key;
-    std::uint32_t index;
-    bool operator<(const Entry& o) const { return key != o.key ? key < o.key : index < o.index; }
-  };
+  const std::int64_t low_x = floor_index(low.x() * inverse);
+  const std::int64_t low_y = floor_index(low.y() * inverse);
+  const std::int64_t low_z = floor_index(low.z() * inverse);
   constexpr std::int64_t kMask = (1 << 21) - 1;
-  std::vector<Entry> entries(cloud.size());
+  auto key_of = [&](const Eigen::Vector3f& p) {
+    const std::int64_t ix = (floor_index(p.x() * inverse) - low_x) & kMask;
+    const std::int64_t iy = (floor_index(p.y() * inverse) - low_y) & kMask;
+    const std::int64_t iz = (floor_index(p.z() * inverse) - low_z) & kMask;
+    return static_cast<std::uint64_t>((iz << 42) | (iy << 21) | ix);
+  };
+  // Neighbours along a ring mostly share a voxel, so consecutive points of one voxel are
+  // sorted as one run. Runs ordered by (key, first index) visit the points in the same order
+  // as sorting every point by (key, index), so sums and first members are the same.
+  struct Run {
+    std::uint64_t key;
+    std::uint32_t begin;
+    std::uint32_t end;
+    bool operator<(const Run& o) const { return key != o.key ? key < o.key : begin < o.begin; }
+  };
+  std::vector<Run> runs;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const Eigen::Vector3d q = (cloud[i].p.cast<double>() * inverse).array().floor().matrix() - low;
-    const auto ix = static_cast<std::int64_t>(q.x()) & kMask;
-    const auto iy = static_cast<std::int64_t>(q.y()) & kMask;
-    const auto iz = static_cast<std::int64_t>(q.z()) & kMask;
-    entries[i] = {static_cast<std::uint64_t>((iz << 42) | (iy << 21) | ix),
-                  static_cast<std::uint32_t>(i)};
-  }
-  std::sort(entries.begin(), entries.end());
-  FeatureCloud out;
-  for (std::size_t begin = 0; begin < entries.size();) {
-    std::size_t end = begin + 1;
-    Eigen::Vector3d sum = cloud[entries[begin].index].p.cast<double>();
-    while (end < entries.size() && entries[end].key == entries[begin].key) {
-      sum += cloud[entries[end].index].p.cast<double>();
-      ++end;
+    const std::uint64_t key = key_of(cloud[i].p);
+    if (!runs.empty() && runs.back().key == key) {
+      runs.back().end = static_cast<std::uint32_t>(i + 1);
+    } else {
+      runs.push_back({key, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(i + 1)});
     }
-    FeaturePoint f = cloud[entries[begin].index];
-    f.p = (sum / static_cast<double>(end - begin)).cast<float>();
+  }
+  std::sort(runs.begin(), runs.end());
+  FeatureCloud out;
+  for (std::size_t first = 0; first < runs.size();) {
+    const FeaturePoint& head = cloud[runs[first].begin];
+    Eigen::Vector3d sum = head.p.cast<double>();
+    std::size_t count = 1;
+    std::size_t last = first;
+    for (; last < runs.size() && runs[last].key == runs[first].key; ++last) {
+      for (std::uint32_t i = runs[last].begin + (last == first ? 1 : 0); i < runs[last].end; ++i) {
+        sum += cloud[i].p.cast<double>();
+        ++count;
+      }
+    }
+    FeaturePoint f = head;
+    f.p = (sum / static_cast<double>(count)).cast<float>();
     out.push_back(f);
-    begin = end;
+    first = last;
   }
   return out;
 }
@@ -142,7 +191,19 @@ FeatureCloud voxel_filter(const FeatureCloud& cloud, double leaf) {
 Features extract_features(const RangeImage& image, const SegmentedCloud& cloud,
                           const FeatureOptions& options, double scan_period) {
   Features features;
-  Candidates c = score(cloud, options);
+  FeatureBuffers buffers;
+  extract_features(image, cloud, options, scan_period, features, buffers);
+  return features;
+}
+
+void extract_features(const RangeImage& image, const SegmentedCloud& cloud,
+                      const FeatureOptions& options, double scan_period, Features& features,
+                      FeatureBuffers& c) {
+  for (FeatureCloud* f : {&features.sharp, &features.less_sharp, &features.flat,
+                          &features.less_flat, &features.outliers}) {
+    f->clear();
+  }
+  score(cloud, options, c);
   const auto& pts = cloud.points;
   auto feature = [&](int index) {
     const SegmentedPoint& s = pts[static_cast<std::size_t>(index)];
@@ -150,8 +211,9 @@ Features extract_features(const RangeImage& image, const SegmentedCloud& cloud,
                               c.curvature[static_cast<std::size_t>(index)], s.ground);
   };
   const int regions = options.sub_regions;
-  std::vector<int> order;
-  FeatureCloud less_flat_row;
+  std::vector<int>& edge_order = c.edge_order;
+  std::vector<int>& flat_order = c.flat_order;
+  FeatureCloud& less_flat_row = c.less_flat_row;
   for (int row = 0; row < image.rows; ++row) {
     less_flat_row.clear();
     const int s = cloud.start_ring_index[static_cast<std::size_t>(row)];
@@ -161,21 +223,12 @@ Features extract_features(const RangeImage& image, const SegmentedCloud& cloud,
       const int sp = (s * (regions - j) + e * j) / regions;
       const int ep = (s * (regions - 1 - j) + e * (j + 1)) / regions - 1;
       if (sp >= ep) continue;
-      // Entries [sp, ep) sorted by curvature; ep itself stays in place (LeGO's sort quirk).
-      order.resize(static_cast<std::size_t>(ep - sp + 1));
-      std::iota(order.begin(), order.end(), sp);
-      // Ties by position: the order std::stable_sort would give, without its buffer.
-      std::sort(order.begin(), order.end() - 1, [&](int a, int b) {
-        const float ca = c.curvature[static_cast<std::size_t>(a)];
-        const float cb = c.curvature[static_cast<std::size_t>(b)];
-        return ca != cb ? ca < cb : a < b;
-      });
+      order_region(cloud, c, options, sp, ep, edge_order, flat_order);
 
       int edges = 0;
-      for (auto it = order.rbegin(); it != order.rend(); ++it) {
-        const int i = *it;
+      for (const int i : edge_order) {
         const auto u = static_cast<std::size_t>(i);
-        if (c.picked[u] || !(c.curvature[u] > options.edge_threshold) || pts[u].ground) continue;
+        if (c.picked[u]) continue;
         ++edges;
         if (edges <= options.sharp_per_region) {
           c.label[u] = 2;
@@ -192,10 +245,10 @@ Features extract_features(const RangeImage& image, const SegmentedCloud& cloud,
       }
 
       int flats = 0;
-      for (int i : order) {
+      for (const int i : flat_order) {
         if (options.flat_per_region <= 0) break;
         const auto u = static_cast<std::size_t>(i);
-        if (c.picked[u] || !(c.curvature[u] < options.surf_threshold) || !pts[u].ground) continue;
+        if (c.picked[u]) continue;
         c.label[u] = -1;
         features.flat.push_back(feature(i));
         ++flats;
@@ -214,7 +267,6 @@ Features extract_features(const RangeImage& image, const SegmentedCloud& cloud,
   for (int cell : cloud.outlier_cells) {
     features.outliers.push_back(make_feature_point(image, cell, scan_period, 0.F, false));
   }
-  return features;
 }
 
 }  // namespace lidar_slam

@@ -1,6 +1,7 @@
 #include "lidar_slam/frontend/front_end.h"
 
 #include <chrono>
+#include <utility>
 
 #include "lidar_slam/frontend/feature_extraction.h"
 #include "lidar_slam/frontend/segmentation.h"
@@ -21,10 +22,16 @@ FrontEnd::FrontEnd(const Config& config, const std::string& ground_method)
                                     config.ground, config.sensor)) {}
 
 FrontEndResult FrontEnd::process(const Scan& scan) const {
-  using Clock = std::chrono::steady_clock;
   FrontEndResult result;
+  process(scan, result);
+  return result;
+}
+
+void FrontEnd::process(const Scan& scan, FrontEndResult& result) const {
+  using Clock = std::chrono::steady_clock;
+  FrontEndScratch& scratch = result.scratch;
   auto start = Clock::now();
-  result.image = project_scan(scan, config_.sensor);
+  project_scan(scan, config_.sensor, result.image, scratch.azimuth);
   result.timings.projection_ms = milliseconds_since(start);
 
   start = Clock::now();
@@ -32,16 +39,16 @@ FrontEndResult FrontEnd::process(const Scan& scan) const {
   result.timings.ground_ms = milliseconds_since(start);
 
   start = Clock::now();
-  SegmentedCloud segmented = segment_image(result.image, result.ground, config_.segmentation,
-                                           config_.ground.lego.ground_scan_index);
+  segment_image(result.image, result.ground, config_.segmentation,
+                config_.ground.lego.ground_scan_index, scratch.segmented, scratch.queue);
   result.timings.segmentation_ms = milliseconds_since(start);
 
   start = Clock::now();
-  result.features =
-      extract_features(result.image, segmented, config_.features, config_.sensor.scan_period);
+  extract_features(result.image, scratch.segmented, config_.features, config_.sensor.scan_period,
+                   result.features, scratch.features);
   result.timings.features_ms = milliseconds_since(start);
-  result.segment = std::move(segmented.labels);
-  return result;
+  // Swapped, not copied: the previous scan's labels become the next scan's working storage.
+  std::swap(result.segment, scratch.segmented.labels);
 }
 
 }  // namespace lidar_slam

@@ -42,10 +42,19 @@ float fast_atan2(float y, float x) {
   return y < 0.F ? -r : r;
 }
 
+/// std::lround (halves away from zero) without the library call, exact for |v| < 2^23: the
+/// fraction v - trunc(v) is computed without rounding.
+int round_half_away(float v) {
+  int i = static_cast<int>(v);
+  const float fraction = v - static_cast<float>(i);
+  if (fraction >= 0.5F) ++i;
+  if (fraction <= -0.5F) --i;
+  return i;
+}
+
 int column_from_yaw(float yaw_rad, int cols) {
   constexpr float kInvTwoPi = 0.15915494309189533577F;
-  int col =
-      static_cast<int>(std::lround(yaw_rad * kInvTwoPi * static_cast<float>(cols))) + cols / 2;
+  int col = round_half_away(yaw_rad * kInvTwoPi * static_cast<float>(cols)) + cols / 2;
   if (col >= cols) col -= cols;
   if (col < 0) col += cols;
   return col;
@@ -57,6 +66,13 @@ int azimuth_column(float x, float y, int cols) { return column_from_yaw(fast_ata
 
 RangeImage project_scan(const Scan& scan, const SensorOptions& sensor) {
   RangeImage image;
+  std::vector<float> yaw;
+  project_scan(scan, sensor, image, yaw);
+  return image;
+}
+
+void project_scan(const Scan& scan, const SensorOptions& sensor, RangeImage& image,
+                  std::vector<float>& yaw) {
   image.rows = sensor.rows;
   image.cols = sensor.columns;
   const auto cells = static_cast<std::size_t>(image.rows) * static_cast<std::size_t>(image.cols);
@@ -68,7 +84,7 @@ RangeImage project_scan(const Scan& scan, const SensorOptions& sensor) {
   image.row_elevation_deg = elevation_table(sensor);
 
   const std::vector<Point>& points = scan.points;
-  std::vector<float> yaw(points.size());
+  yaw.resize(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) yaw[i] = fast_atan2(points[i].y, points[i].x);
 
   std::vector<std::int16_t> scan_order_rows;
@@ -105,7 +121,6 @@ RangeImage project_scan(const Scan& scan, const SensorOptions& sensor) {
     image.time[cell] = p.time;
     image.source_index[cell] = static_cast<std::int32_t>(i);
   }
-  return image;
 }
 
 }  // namespace lidar_slam

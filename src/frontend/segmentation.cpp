@@ -38,9 +38,17 @@ struct Step {
 
 SegmentedCloud segment_image(const RangeImage& image, const GroundLabels& ground,
                              const SegmentationOptions& options, int ground_scan_index) {
+  SegmentedCloud out;
+  std::vector<int> queue;
+  segment_image(image, ground, options, ground_scan_index, out, queue);
+  return out;
+}
+
+void segment_image(const RangeImage& image, const GroundLabels& ground,
+                   const SegmentationOptions& options, int ground_scan_index, SegmentedCloud& out,
+                   std::vector<int>& queue) {
   const int rows = image.rows;
   const int cols = image.cols;
-  SegmentedCloud out;
   out.labels.assign(image.range.size(), segment_label::kUnlabelled);
   auto is_ground = [&](int cell) {
     return ground.cells[static_cast<std::size_t>(cell)] == GroundLabel::kGround;
@@ -66,7 +74,6 @@ SegmentedCloud segment_image(const RangeImage& image, const GroundLabels& ground
   }
   const BetaTest beta(options.theta_deg);
 
-  std::vector<int> queue;
   queue.reserve(image.range.size());
   std::vector<std::uint8_t> row_flag(static_cast<std::size_t>(rows));
   int next_label = 1;
@@ -113,6 +120,8 @@ SegmentedCloud segment_image(const RangeImage& image, const GroundLabels& ground
   // The segmented cloud, row by row; ground thinned to every 5th column plus the seam.
   out.start_ring_index.assign(static_cast<std::size_t>(rows), 0);
   out.end_ring_index.assign(static_cast<std::size_t>(rows), 0);
+  out.points.clear();
+  out.outlier_cells.clear();
   int size = 0;
   for (int row = 0; row < rows; ++row) {
     out.start_ring_index[static_cast<std::size_t>(row)] = size - 1 + 5;
@@ -132,7 +141,6 @@ SegmentedCloud segment_image(const RangeImage& image, const GroundLabels& ground
     }
     out.end_ring_index[static_cast<std::size_t>(row)] = size - 1 - 5;
   }
-  return out;
 }
 
 }  // namespace lidar_slam

@@ -151,6 +151,22 @@ BENCHMARK_CAPTURE(BM_FrontEnd_HDL64, refined, std::string("refined"))
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FrontEnd_HDL64, gpf, std::string("gpf"))->Unit(benchmark::kMillisecond);
 
+void BM_FrontEndReused_HDL64(benchmark::State& state, const std::string& method) {
+  if (!have_data(state)) return;
+  const FrontEnd front_end(kitti_config(), method);
+  FrontEndResult result;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    front_end.process(kitti_scans()[i++ % kitti_scans().size()], result);
+    benchmark::DoNotOptimize(result.features.less_flat.data());
+  }
+}
+BENCHMARK_CAPTURE(BM_FrontEndReused_HDL64, lego, std::string("lego"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FrontEndReused_HDL64, refined, std::string("refined"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FrontEndReused_HDL64, gpf, std::string("gpf"))->Unit(benchmark::kMillisecond);
+
 /// A VLP-16 in a 20 x 12 m room with a few boxes, ray-cast in memory.
 struct Vlp16Room {
   Config config;  // defaults are the VLP-16
@@ -167,6 +183,7 @@ const Vlp16Room& vlp16_room() {
   return room;
 }
 
+/// A fresh result per scan (FrontEnd::process(scan)): every buffer allocated again.
 void BM_FrontEnd_VLP16(benchmark::State& state, const std::string& method) {
   const Vlp16Room& room = vlp16_room();
   const FrontEnd front_end(room.config, method);
@@ -178,10 +195,32 @@ BENCHMARK_CAPTURE(BM_FrontEnd_VLP16, refined, std::string("refined"))
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FrontEnd_VLP16, gpf, std::string("gpf"))->Unit(benchmark::kMillisecond);
 
-/// The VLP-16 stages one by one (refined ground), to see where the full front end spends.
+/// One result reused for every scan (FrontEnd::process(scan, result)), as a sequence runs.
+void BM_FrontEndReused_VLP16(benchmark::State& state, const std::string& method) {
+  const Vlp16Room& room = vlp16_room();
+  const FrontEnd front_end(room.config, method);
+  FrontEndResult result;
+  for (auto _ : state) {
+    front_end.process(room.scan, result);
+    benchmark::DoNotOptimize(result.features.less_flat.data());
+  }
+}
+BENCHMARK_CAPTURE(BM_FrontEndReused_VLP16, lego, std::string("lego"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FrontEndReused_VLP16, refined, std::string("refined"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FrontEndReused_VLP16, gpf, std::string("gpf"))->Unit(benchmark::kMillisecond);
+
+/// The VLP-16 stages one by one (refined ground), to see where the full front end spends;
+/// outputs reused between iterations, as in BM_FrontEndReused_VLP16.
 void BM_Projection_VLP16(benchmark::State& state) {
   const Vlp16Room& room = vlp16_room();
-  for (auto _ : state) benchmark::DoNotOptimize(project_scan(room.scan, room.config.sensor));
+  RangeImage image;
+  std::vector<float> azimuth;
+  for (auto _ : state) {
+    project_scan(room.scan, room.config.sensor, image, azimuth);
+    benchmark::DoNotOptimize(image.range.data());
+  }
 }
 BENCHMARK(BM_Projection_VLP16)->Unit(benchmark::kMillisecond);
 
@@ -200,9 +239,12 @@ void BM_Segmentation_VLP16(benchmark::State& state) {
   const RangeImage image = project_scan(room.scan, room.config.sensor);
   const GroundLabels ground =
       make_ground_extractor("refined", room.config.ground, room.config.sensor)->extract(image);
+  SegmentedCloud cloud;
+  std::vector<int> queue;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(segment_image(image, ground, room.config.segmentation,
-                                           room.config.ground.lego.ground_scan_index));
+    segment_image(image, ground, room.config.segmentation,
+                  room.config.ground.lego.ground_scan_index, cloud, queue);
+    benchmark::DoNotOptimize(cloud.points.data());
   }
 }
 BENCHMARK(BM_Segmentation_VLP16)->Unit(benchmark::kMillisecond);
@@ -214,9 +256,12 @@ void BM_Features_VLP16(benchmark::State& state) {
       image,
       make_ground_extractor("refined", room.config.ground, room.config.sensor)->extract(image),
       room.config.segmentation, room.config.ground.lego.ground_scan_index);
+  Features features;
+  FeatureBuffers buffers;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(
-        extract_features(image, cloud, room.config.features, room.config.sensor.scan_period));
+    extract_features(image, cloud, room.config.features, room.config.sensor.scan_period, features,
+                     buffers);
+    benchmark::DoNotOptimize(features.less_flat.data());
   }
 }
 BENCHMARK(BM_Features_VLP16)->Unit(benchmark::kMillisecond);

@@ -74,15 +74,23 @@ struct Expected {
   std::uint64_t digest;
 };
 
-void check(const Config& config, const Scan& scan, const std::vector<Expected>& expected,
-           const std::string& what) {
+/// `previous` is processed first into the result that is then reused for `scan`: the reusing
+/// overload must give the same outputs whatever its storage held.
+void check(const Config& config, const Scan& scan, const Scan& previous,
+           const std::vector<Expected>& expected, const std::string& what) {
   for (const Expected& e : expected) {
-    const FrontEndResult r = FrontEnd(config, e.method).process(scan);
+    const FrontEnd front_end(config, e.method);
+    const FrontEndResult r = front_end.process(scan);
     const std::uint64_t got = digest(r);
     std::printf("%s %s: {\"%s\", \"%s\", 0x%016llxULL}\n", what.c_str(), e.method, e.method,
                 counts(r.features).c_str(), static_cast<unsigned long long>(got));
     EXPECT_EQ(counts(r.features), e.counts) << what << " " << e.method;
     EXPECT_EQ(got, e.digest) << what << " " << e.method;
+
+    FrontEndResult reused;
+    front_end.process(previous, reused);
+    front_end.process(scan, reused);
+    EXPECT_EQ(digest(reused), got) << what << " " << e.method << ", reused result";
   }
 }
 
@@ -91,7 +99,8 @@ TEST(FrontEndPinned, Vlp16Room) {
   config.sensor.mount.z = 0.7;
   config.ground.gpf.sensor_height = 0.7;
   const Scan scan = test::simulate(config.sensor, test::room_scene()).scan;
-  check(config, scan,
+  const Scan empty_floor = test::simulate(config.sensor, test::Scene{}).scan;
+  check(config, scan, empty_floor,
         {{"lego", "75/89/140/3701/13", 0x976c04221e8ab25aULL},
          {"refined", "74/90/126/3724/13", 0x41629ba467c02e61ULL},
          {"gpf", "66/78/148/3694/13", 0xc7aa47761a005b1cULL}},
@@ -104,12 +113,14 @@ TEST(FrontEndPinned, KittiScans) {
   if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "real data not unpacked in " << dir;
   const Config config =
       load_config(std::string(LIDAR_SLAM_SOURCE_DIR) + "/configs/hdl64e_kitti.yaml");
-  check(config, read_pcd((dir / "0000000000.pcd").string()),
+  const Scan first = read_pcd((dir / "0000000000.pcd").string());
+  const Scan later = read_pcd((dir / "0000000100.pcd").string());
+  check(config, first, later,
         {{"lego", "446/1591/811/20604/1833", 0x04740709102bf143ULL},
          {"refined", "466/1757/788/19977/1781", 0x55f494ca38c29791ULL},
          {"gpf", "451/1702/819/20251/1786", 0x04ce044dd9075886ULL}},
         "kitti 0");
-  check(config, read_pcd((dir / "0000000100.pcd").string()),
+  check(config, later, first,
         {{"lego", "517/1799/719/18869/1954", 0xe7a1adb334167ec5ULL},
          {"refined", "538/2053/666/17882/1896", 0x6e4a927fd9048553ULL},
          {"gpf", "492/1905/749/18253/1922", 0x0084f3b430eb7addULL}},

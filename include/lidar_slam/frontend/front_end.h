@@ -4,14 +4,26 @@
 
 #include "lidar_slam/common/scan.h"
 #include "lidar_slam/config/config.h"
+#include "lidar_slam/frontend/feature_extraction.h"
 #include "lidar_slam/frontend/features.h"
 #include "lidar_slam/frontend/ground_extractor.h"
 #include "lidar_slam/frontend/range_image.h"
+#include "lidar_slam/frontend/segmentation.h"
 
 namespace lidar_slam {
 
 struct FrontEndTimings {
   double projection_ms = 0, ground_ms = 0, segmentation_ms = 0, features_ms = 0;
+};
+
+/// Working storage of the stages, kept in the result so that process(scan, result) on the
+/// same result allocates (almost) nothing: a sweep's buffers are a few megabytes, and
+/// allocating them afresh costs more than the algorithms when the pages have to be faulted in.
+struct FrontEndScratch {
+  std::vector<float> azimuth;
+  SegmentedCloud segmented;
+  std::vector<int> queue;
+  FeatureBuffers features;
 };
 
 struct FrontEndResult {
@@ -21,6 +33,7 @@ struct FrontEndResult {
                              ///< 999999 outlier (LeGO's labelMat)
   Features features;
   FrontEndTimings timings;
+  FrontEndScratch scratch;  ///< not an output
 };
 
 class FrontEnd {
@@ -28,6 +41,9 @@ class FrontEnd {
   /// Uses config.ground.method unless `ground_method` is non-empty.
   explicit FrontEnd(const Config& config, const std::string& ground_method = "");
   FrontEndResult process(const Scan& scan) const;
+  /// The same, reusing `result`'s storage: call it with the same result for every scan of a
+  /// sequence. The outputs are identical to process(scan).
+  void process(const Scan& scan, FrontEndResult& result) const;
   const GroundExtractor& ground_extractor() const { return *ground_; }
 
  private:

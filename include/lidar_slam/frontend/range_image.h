@@ -46,4 +46,9 @@ int azimuth_column(float x, float y, int cols);
 /// or the rows are dropped. When two returns share a cell the later one wins (LeGO-LOAM).
 RangeImage project_scan(const Scan& scan, const SensorOptions& sensor);
 
+/// The same into `image`, reusing its storage; `azimuth` is scratch space (atan2(y, x) per
+/// point), kept by the caller between scans so nothing is allocated once warm.
+void project_scan(const Scan& scan, const SensorOptions& sensor, RangeImage& image,
+                  std::vector<float>& azimuth);
+
 }  // namespace lidar_slam

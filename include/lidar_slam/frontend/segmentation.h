@@ -40,4 +40,10 @@ struct SegmentedCloud {
 SegmentedCloud segment_image(const RangeImage& image, const GroundLabels& ground,
                              const SegmentationOptions& options, int ground_scan_index);
 
+/// The same into `out`, reusing its storage and `queue` (the BFS's scratch space): a front
+/// end that keeps both between scans allocates nothing here once warm.
+void segment_image(const RangeImage& image, const GroundLabels& ground,
+                   const SegmentationOptions& options, int ground_scan_index, SegmentedCloud& out,
+                   std::vector<int>& queue);
+
 }  // namespace lidar_slam
