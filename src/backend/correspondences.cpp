@@ -6,8 +6,6 @@
 namespace lidar_slam {
 namespace {
 
-constexpr int kMapNeighbours = 5;
-
 Eigen::Vector3f transformed(const Pose6& pose, const Eigen::Vector3f& p) {
   const double in[3] = {p.x(), p.y(), p.z()};
   double out[3];
@@ -103,13 +101,19 @@ std::vector<LineMatch> match_edges_map(const std::vector<Eigen::Vector3f>& point
   std::vector<int> idx;
   std::vector<float> sq;
   for (const Eigen::Vector3f& p : points) {
-    map.nearest(transformed(pose, p), kMapNeighbours, idx, sq);
-    if (static_cast<int>(idx.size()) < kMapNeighbours || sq.back() >= options.max_sq_dist) {
+    const Eigen::Vector3f q = transformed(pose, p);
+    map.nearest(q, options.neighbours, idx, sq);
+    if (static_cast<int>(idx.size()) < options.neighbours || sq.back() >= options.max_sq_dist) {
       continue;
     }
     const Neighbourhood n = analyse(map, idx);
     if (n.eigenvalues[2] <= options.line_ratio * n.eigenvalues[1]) continue;  // not a line
-    matches.push_back({p.cast<double>(), n.centroid, n.eigenvectors.col(2)});
+    const Eigen::Vector3d direction = n.eigenvectors.col(2);
+    if (options.max_line_distance > 0.0 &&
+        (q.cast<double>() - n.centroid).cross(direction).norm() > options.max_line_distance) {
+      continue;
+    }
+    matches.push_back({p.cast<double>(), n.centroid, direction});
   }
   return matches;
 }
@@ -121,13 +125,14 @@ std::vector<PlaneMatch> match_planes_map(const std::vector<Eigen::Vector3f>& poi
   std::vector<int> idx;
   std::vector<float> sq;
   for (const Eigen::Vector3f& p : points) {
-    map.nearest(transformed(pose, p), kMapNeighbours, idx, sq);
-    if (static_cast<int>(idx.size()) < kMapNeighbours || sq.back() >= options.max_sq_dist) {
+    map.nearest(transformed(pose, p), options.neighbours, idx, sq);
+    if (static_cast<int>(idx.size()) < options.neighbours || sq.back() >= options.max_sq_dist) {
       continue;
     }
     // A PCA fit rather than LOAM's n.x = -1 least squares, which breaks down for planes that
     // pass near the map origin.
     const Neighbourhood n = analyse(map, idx);
+    if (n.eigenvalues[1] < options.min_plane_spread * n.eigenvalues[2]) continue;  // a line
     const Eigen::Vector3d normal = n.eigenvectors.col(0);
     const double offset = -normal.dot(n.centroid);
     bool planar = true;

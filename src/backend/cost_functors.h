@@ -32,7 +32,7 @@ struct PointToLineCost {
   LineMatch match;
 };
 
-/// Signed distance of T p from the plane.
+/// Signed distance of T p from the plane, times the match's weight.
 struct PointToPlaneCost {
   explicit PointToPlaneCost(const PlaneMatch& m) : match(m) {}
 
@@ -41,8 +41,8 @@ struct PointToPlaneCost {
     const T p[3] = {T(match.point.x()), T(match.point.y()), T(match.point.z())};
     T q[3];
     transform_point(pose, p, q);
-    residual[0] =
-        match.normal.x() * q[0] + match.normal.y() * q[1] + match.normal.z() * q[2] + match.offset;
+    residual[0] = match.weight * (match.normal.x() * q[0] + match.normal.y() * q[1] +
+                                  match.normal.z() * q[2] + match.offset);
     return true;
   }
 

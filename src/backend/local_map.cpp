@@ -50,9 +50,11 @@ bool LocalMap::wants_keyframe(const Eigen::Isometry3d& pose) const {
 
 void LocalMap::add_keyframe(const Eigen::Isometry3d& pose,
                             const std::vector<Eigen::Vector3f>& edges,
-                            const std::vector<Eigen::Vector3f>& surfaces) {
+                            const std::vector<Eigen::Vector3f>& surfaces,
+                            const std::vector<Eigen::Vector3f>& ground) {
   // Stored in the world frame once, so a map rebuild only concatenates (LeGO caches the same).
-  keyframes_.push_back({pose, to_world(pose, edges), to_world(pose, surfaces)});
+  keyframes_.push_back(
+      {pose, to_world(pose, edges), to_world(pose, surfaces), to_world(pose, ground)});
   dirty_ = true;
 }
 
@@ -60,8 +62,10 @@ void LocalMap::update(const Eigen::Vector3d& position) {
   if (!dirty_) return;
   std::vector<Eigen::Vector3f> edges;
   std::vector<Eigen::Vector3f> surfaces;
+  std::vector<Eigen::Vector3f> ground;
   std::unordered_set<std::uint64_t> edge_voxels;
   std::unordered_set<std::uint64_t> surface_voxels;
+  std::unordered_set<std::uint64_t> ground_voxels;
   in_map_ = 0;
   const double radius_sq = options_.keyframe_radius * options_.keyframe_radius;
   // Newest first: the bound keeps the most recent keyframes, so the map never outgrows
@@ -72,10 +76,12 @@ void LocalMap::update(const Eigen::Vector3d& position) {
     if ((it->pose.translation() - position).squaredNorm() > radius_sq) continue;
     append_new_voxels(it->edges, options_.corner_leaf, edge_voxels, edges);
     append_new_voxels(it->surfaces, options_.surf_leaf, surface_voxels, surfaces);
+    append_new_voxels(it->ground, options_.surf_leaf, ground_voxels, ground);
     ++in_map_;
   }
   edge_index_ = FeatureIndex(edges);
   surface_index_ = FeatureIndex(surfaces);
+  ground_index_ = FeatureIndex(ground);
   dirty_ = false;
 }
 
@@ -84,6 +90,7 @@ std::vector<Eigen::Vector3f> LocalMap::whole_map(double leaf) const {
   for (const Keyframe& k : keyframes_) {
     all.insert(all.end(), k.surfaces.begin(), k.surfaces.end());
     all.insert(all.end(), k.edges.begin(), k.edges.end());
+    all.insert(all.end(), k.ground.begin(), k.ground.end());
   }
   return voxel_filter(all, leaf);
 }

@@ -13,6 +13,17 @@ double ms_since(std::chrono::steady_clock::time_point start) {
       .count();
 }
 
+/// LeGO's map clouds: edges from the less-sharp points; surfaces from the less-flat points
+/// plus the segmentation's outliers, with ground kept apart.
+MapQuery split_for_map(const Features& features) {
+  MapQuery q;
+  q.edges = positions(features.less_sharp);
+  for (const FeaturePoint& f : features.less_flat)
+    (f.ground ? q.ground : q.surfaces).push_back(f.p);
+  for (const FeaturePoint& f : features.outliers) q.surfaces.push_back(f.p);
+  return q;
+}
+
 }  // namespace
 
 SlamPipeline::SlamPipeline(const Config& config)
@@ -41,16 +52,14 @@ FrameEstimate SlamPipeline::process(const Features& input) {
   start = std::chrono::steady_clock::now();
   if (config_.mapping.enabled) {
     const MappingOptions& m = config_.mapping;
-    std::vector<Eigen::Vector3f> surfaces = positions(features->less_flat);
-    const std::vector<Eigen::Vector3f> outliers = positions(features->outliers);
-    surfaces.insert(surfaces.end(), outliers.begin(), outliers.end());
-    const std::vector<Eigen::Vector3f> edges_full = positions(features->less_sharp);
+    const MapQuery full = split_for_map(*features);
 
     if (map_.keyframe_count() > 0 && frames_ % static_cast<std::size_t>(m.every_n_frames) == 0) {
       map_.update(estimate.pose.translation());
-      estimate.mapping =
-          refine_against_map(estimate.pose, voxel_filter(edges_full, m.scan_corner_leaf),
-                             voxel_filter(surfaces, m.scan_surf_leaf), map_, m, config_.odometry);
+      const MapQuery query{voxel_filter(full.edges, m.scan_corner_leaf),
+                           voxel_filter(full.surfaces, m.scan_surf_leaf),
+                           voxel_filter(full.ground, m.scan_surf_leaf)};
+      estimate.mapping = refine_against_map(estimate.pose, query, map_, m);
       estimate.mapped = true;
       if (estimate.mapping.updated) {
         estimate.pose = estimate.mapping.pose;
@@ -61,8 +70,9 @@ FrameEstimate SlamPipeline::process(const Features& input) {
       estimate.degenerate = estimate.degenerate || estimate.mapping.weak_directions > 0;
     }
     if (map_.wants_keyframe(estimate.pose)) {
-      map_.add_keyframe(estimate.pose, voxel_filter(edges_full, m.corner_leaf),
-                        voxel_filter(surfaces, m.surf_leaf));
+      map_.add_keyframe(estimate.pose, voxel_filter(full.edges, m.corner_leaf),
+                        voxel_filter(full.surfaces, m.surf_leaf),
+                        voxel_filter(full.ground, m.surf_leaf));
     }
   }
   estimate.mapping_ms = ms_since(start);

@@ -15,30 +15,51 @@ constexpr double kTranslationTolerance = 0.0005;
 constexpr std::size_t kMinMapEdges = 10;
 constexpr std::size_t kMinMapSurfaces = 100;
 
+MapMatchOptions surface_matching(const MappingOptions& m) {
+  MapMatchOptions o;
+  o.min_plane_spread = m.plane_min_spread;
+  return o;
+}
+
+/// Ground is smooth and wide, so its planes are fitted over more neighbours than LOAM's five:
+/// enough to reach beyond one ring of a 16-beam sensor.
+MapMatchOptions ground_matching(const MappingOptions& m) {
+  MapMatchOptions o;
+  o.neighbours = m.ground_neighbours;
+  o.max_sq_dist = m.ground_max_sq_dist;
+  o.min_plane_spread = m.plane_min_spread;
+  return o;
+}
+
 }  // namespace
 
-ScanToMapResult refine_against_map(const Eigen::Isometry3d& predicted,
-                                   const std::vector<Eigen::Vector3f>& edges,
-                                   const std::vector<Eigen::Vector3f>& surfaces,
-                                   const LocalMap& map, const MappingOptions& mapping,
-                                   const OdometryOptions& odometry) {
+ScanToMapResult refine_against_map(const Eigen::Isometry3d& predicted, const MapQuery& scan,
+                                   const LocalMap& map, const MappingOptions& mapping) {
   ScanToMapResult result;
   result.pose = predicted;
-  if (map.edges().size() < kMinMapEdges || map.surfaces().size() < kMinMapSurfaces) {
+  if (map.edges().size() < kMinMapEdges ||
+      map.surfaces().size() + map.ground().size() < kMinMapSurfaces) {
     return result;
   }
   PoseSolveOptions solve;
   solve.max_iterations = mapping.reassociate_every;
-  solve.robust_loss = odometry.robust_loss;
-  solve.robust_loss_scale = odometry.robust_loss_scale;
+  solve.robust_loss = mapping.robust_loss;
+  solve.robust_loss_scale = mapping.robust_loss_scale;
   solve.degeneracy_eigenvalue = mapping.degeneracy_eigenvalue;
-  const MapMatchOptions match;
+  MapMatchOptions edge_match;
+  edge_match.max_line_distance = mapping.max_line_distance;
+  const MapMatchOptions surface_match = surface_matching(mapping);
+  const MapMatchOptions ground_match = ground_matching(mapping);
   const int rounds =
       (mapping.max_iterations + mapping.reassociate_every - 1) / mapping.reassociate_every;
   Pose6 x = to_pose6(predicted);
   for (int round = 0; round < rounds; ++round) {
-    const std::vector<LineMatch> lines = match_edges_map(edges, x, map.edges(), match);
-    const std::vector<PlaneMatch> planes = match_planes_map(surfaces, x, map.surfaces(), match);
+    const std::vector<LineMatch> lines = match_edges_map(scan.edges, x, map.edges(), edge_match);
+    std::vector<PlaneMatch> planes =
+        match_planes_map(scan.surfaces, x, map.surfaces(), surface_match);
+    std::vector<PlaneMatch> ground = match_planes_map(scan.ground, x, map.ground(), ground_match);
+    for (PlaneMatch& g : ground) g.weight = mapping.ground_weight;
+    planes.insert(planes.end(), ground.begin(), ground.end());
     if (static_cast<int>(lines.size() + planes.size()) < mapping.min_residuals) break;
     const PoseSolveResult r = solve_pose(x, lines, planes, solve);
     if (!r.finite) break;

@@ -97,6 +97,9 @@ void validate_config(const Config& c, const std::string& name) {
     fail("ground.lego.ground_scan_index must be below sensor.rows");
   }
   const std::set<std::string> losses{"none", "huber", "cauchy"};
+  if (!losses.count(c.mapping.robust_loss)) {
+    fail("mapping.robust_loss '" + c.mapping.robust_loss + "' is not one of none, huber, cauchy");
+  }
   if (!losses.count(c.odometry.robust_loss)) {
     fail("odometry.robust_loss '" + c.odometry.robust_loss + "' is not one of none, huber, cauchy");
   }

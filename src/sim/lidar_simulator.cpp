@@ -129,6 +129,7 @@ LidarFrame LidarSimulator::scan(const PoseAt& sensor_pose, Rng& rng) const {
       const Eigen::Vector3d dir = rot * dir_s;
       double best = spec_.max_range;
       std::uint32_t label = label_id::kUnlabelled;
+      bool foliage = false;
       for (const Candidate& cand : candidates) {
         if (i < cand.row_lo || i > cand.row_hi) continue;
         const Primitive& p = world_.primitives[cand.primitive];
@@ -136,6 +137,7 @@ LidarFrame LidarSimulator::scan(const PoseAt& sensor_pose, Rng& rng) const {
         if (t > 0.0) {
           best = t;
           label = p.label;
+          foliage = p.shape == Shape::kSphere && p.label == label_id::kVegetation;
         }
       }
       const double t_ground = terrain.intersect(origin, dir, best);
@@ -143,10 +145,12 @@ LidarFrame LidarSimulator::scan(const PoseAt& sensor_pose, Rng& rng) const {
         best = t_ground;
         const Eigen::Vector3d hit = origin + t_ground * dir;
         label = terrain.label(hit.x(), hit.y());
+        foliage = false;
       }
       if (label == label_id::kUnlabelled || best < spec_.min_range) continue;
       if (spec_.dropout > 0.0 && rng.uniform() < spec_.dropout) continue;
-      const double range = best + spec_.noise_sigma * rng.normal();
+      double range = best + spec_.noise_sigma * rng.normal();
+      if (foliage && spec_.foliage_depth > 0.0) range += spec_.foliage_depth * rng.uniform();
       if (range <= 0.0) continue;
       Point pt;
       pt.x = static_cast<float>(dir_s.x() * range);

@@ -21,6 +21,7 @@ struct PlaneMatch {
   Eigen::Vector3d point;
   Eigen::Vector3d normal;
   double offset = 0.0;
+  double weight = 1.0;  ///< the residual is scaled by this
 };
 
 struct ScanMatchOptions {
@@ -41,16 +42,27 @@ std::vector<PlaneMatch> match_planes_scan(const FeatureCloud& flats, const Pose6
                                           const ScanMatchOptions& options);
 
 struct MapMatchOptions {
-  double max_sq_dist = 1.0;      ///< m^2, the 5th neighbour must be closer than this
+  int neighbours = 5;            ///< k of the k-NN search (LOAM: 5)
+  double max_sq_dist = 1.0;      ///< m^2, the k-th neighbour must be closer than this
   double line_ratio = 3.0;       ///< largest covariance eigenvalue over the second
   double plane_tolerance = 0.2;  ///< metres, every neighbour must be this close to the plane
+  /// A plane needs neighbours spread in two directions: the middle covariance eigenvalue at
+  /// least this share of the largest. On a 16-beam sensor the k nearest map points often lie
+  /// on one ring; their "normal" is then any direction across the ring, often near vertical on
+  /// a wall, and pulls z and pitch (measured: the simulator's z drift). 0 accepts all.
+  double min_plane_spread = 0.0;
+  /// Metres; a point farther than this from its line at the current estimate is not matched
+  /// (0: no gate). Edge points of a spinning sensor gather along its rings, so the nearest map
+  /// "line" is often another ring's trace on a wall, a ring spacing away; left in, such
+  /// matches pull the pose vertically (measured: the simulator's z drift).
+  double max_line_distance = 0.0;
 };
 
-/// LOAM scan-to-map edges: 5-NN in the map, accepted when they form a line.
+/// LOAM scan-to-map edges: k-NN in the map, accepted when they form a line.
 std::vector<LineMatch> match_edges_map(const std::vector<Eigen::Vector3f>& points,
                                        const Pose6& pose, const FeatureIndex& map,
                                        const MapMatchOptions& options);
-/// LOAM scan-to-map planes: 5-NN in the map, accepted when they fit a plane.
+/// LOAM scan-to-map planes: k-NN in the map, accepted when they fit a plane.
 std::vector<PlaneMatch> match_planes_map(const std::vector<Eigen::Vector3f>& points,
                                          const Pose6& pose, const FeatureIndex& map,
                                          const MapMatchOptions& options);

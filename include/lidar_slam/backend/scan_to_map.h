@@ -16,11 +16,15 @@ struct ScanToMapResult {
   bool updated = false;  ///< false: too few residuals or a bad solve, the prediction was kept
 };
 
-/// Clouds in the vehicle frame; the map must have been updated.
-ScanToMapResult refine_against_map(const Eigen::Isometry3d& predicted,
-                                   const std::vector<Eigen::Vector3f>& edges,
-                                   const std::vector<Eigen::Vector3f>& surfaces,
-                                   const LocalMap& map, const MappingOptions& mapping,
-                                   const OdometryOptions& odometry);
+/// The current scan's clouds matched against the map, in the vehicle frame.
+struct MapQuery {
+  std::vector<Eigen::Vector3f> edges;
+  std::vector<Eigen::Vector3f> surfaces;  ///< non-ground: segments and outliers
+  std::vector<Eigen::Vector3f> ground;
+};
+
+/// The map must have been updated.
+ScanToMapResult refine_against_map(const Eigen::Isometry3d& predicted, const MapQuery& scan,
+                                   const LocalMap& map, const MappingOptions& mapping);
 
 }  // namespace lidar_slam

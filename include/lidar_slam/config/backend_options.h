@@ -44,8 +44,30 @@ struct MappingOptions {
   /// cost grows with their number (HDL-64E gives ~17k less-flat points a sweep).
   double scan_corner_leaf = 0.4;  ///< metres
   double scan_surf_leaf = 1.0;    ///< metres
-  int max_iterations = 6;         ///< LeGO: 10; converges in 2-3 associations from odometry
-  int reassociate_every = 2;      ///< LM iterations between map correspondence searches
+  /// Ground planes are fitted over this many map neighbours within ground_max_sq_dist (other
+  /// surfaces use LOAM's 5 within 1 m^2): ground is smooth, and five points on a sparse
+  /// sensor often lie on one ring, which leaves the plane's tilt undetermined.
+  int ground_neighbours = 10;
+  double ground_max_sq_dist = 4.0;  ///< m^2
+  /// A plane's neighbours must spread in two directions: middle covariance eigenvalue over
+  /// the largest at least this (0 accepts collinear neighbourhoods, as LOAM does).
+  double plane_min_spread = 0.1;
+  /// Metres: edge points farther than this from their map line at the current estimate are
+  /// not matched (0: LOAM's ungated matching). See MapMatchOptions::max_line_distance.
+  double max_line_distance = 0.3;
+  /// Weight of a ground plane residual against the others. Ground is the one surface seen
+  /// all around the vehicle at every frame and, after ground extraction, the cleanest; the
+  /// other surfaces (crowns, wall-ring traces) carry small viewpoint-dependent biases that
+  /// add up to pitch drift (measured on the simulator: campus_slopes 4.0 % -> 0.24 % over 200
+  /// frames; docs/ALGORITHMS.md). 1 is LeGO's equal weighting.
+  double ground_weight = 10.0;
+  /// Robust loss of the scan-to-map solve (none | huber | cauchy) and its scale, metres.
+  /// Tighter than the odometry's: the map match starts close, so a residual of several
+  /// centimetres is more likely a wrong correspondence than a pose error.
+  std::string robust_loss = "huber";
+  double robust_loss_scale = 0.05;
+  int max_iterations = 6;     ///< LeGO: 10; converges in 2-3 associations from odometry
+  int reassociate_every = 2;  ///< LM iterations between map correspondence searches
   int min_residuals = 50;
   double degeneracy_eigenvalue = 100.0;
 };
@@ -61,6 +83,14 @@ void visit(V& v, MappingOptions& o) {
   v.field("surf_leaf", o.surf_leaf, "metres", 0.0, 10.0);
   v.field("scan_corner_leaf", o.scan_corner_leaf, "metres, current scan edges", 0.0, 10.0);
   v.field("scan_surf_leaf", o.scan_surf_leaf, "metres, current scan surfaces", 0.0, 10.0);
+  v.field("ground_neighbours", o.ground_neighbours, "map neighbours of a ground plane", 3.0, 100.0);
+  v.field("ground_max_sq_dist", o.ground_max_sq_dist, "m^2, ground neighbourhood gate", 0.0, 1e6);
+  v.field("plane_min_spread", o.plane_min_spread, "reject line-like plane neighbourhoods", 0.0,
+          1.0);
+  v.field("max_line_distance", o.max_line_distance, "metres, edge-to-line gate", 0.0, 100.0);
+  v.field("ground_weight", o.ground_weight, "ground residual weight", 0.0, 1000.0);
+  v.field("robust_loss", o.robust_loss, "none | huber | cauchy");
+  v.field("robust_loss_scale", o.robust_loss_scale, "metres", 0.0, 100.0);
   v.field("max_iterations", o.max_iterations, "scan-to-map iterations", 1.0, 1000.0);
   v.field("reassociate_every", o.reassociate_every, "iterations between re-association", 1.0,
           1000.0);

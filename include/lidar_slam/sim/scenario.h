@@ -14,8 +14,12 @@ struct SensorSpec {
   int columns = 0;              ///< firings per revolution; 0 = the model's own
   double noise_sigma = 0.02;    ///< metres, Gaussian range noise
   double dropout = 0.0;         ///< probability that a return is lost
-  double min_range = 1.0;       ///< metres
-  double max_range = 100.0;     ///< metres
+  /// Metres. A return from a foliage crown or bush (a vegetation sphere) comes from up to this
+  /// far inside it, uniformly: leaves scatter the beam, so a crown is a rough volume to the
+  /// sensor, not the smooth ball its bounding shape is. 0 turns it off.
+  double foliage_depth = 0.3;
+  double min_range = 1.0;    ///< metres
+  double max_range = 100.0;  ///< metres
   /// Off: every ray of a sweep leaves from the pose at the frame stamp (a de-skewed scan).
   /// On: each firing leaves from the pose at its own time, points stay in that sensor frame.
   bool motion_distortion = false;
@@ -29,6 +33,8 @@ void visit(V& v, SensorSpec& o) {
   v.field("columns", o.columns, "firings per revolution, 0 = model default", 0.0, 16384.0);
   v.field("noise_sigma", o.noise_sigma, "metres, range noise", 0.0, 10.0);
   v.field("dropout", o.dropout, "probability a return is lost", 0.0, 1.0);
+  v.field("foliage_depth", o.foliage_depth, "metres, beam penetration into crowns/bushes", 0.0,
+          10.0);
   v.field("min_range", o.min_range, "metres", 0.0, 1000.0);
   v.field("max_range", o.max_range, "metres", 0.1, 1000.0);
   v.field("motion_distortion", o.motion_distortion, "per-firing poses during the sweep");
