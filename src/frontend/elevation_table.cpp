@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 
 namespace lidar_slam {
 
@@ -29,6 +31,105 @@ int nearest_row(const std::vector<double>& table_deg, double elevation_deg) {
   const auto lower = upper - 1;
   const bool take_upper = (*upper - elevation_deg) < (elevation_deg - *lower);
   return static_cast<int>((take_upper ? upper : lower) - table_deg.begin());
+}
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+/// What projection computes: the nearest row of the float elevation, in degrees.
+int row_of(const std::vector<double>& table_deg, float elevation_rad) {
+  return nearest_row(table_deg, elevation_rad * kRadToDeg);
+}
+
+/// Floats in their numeric order as unsigned integers, and back.
+std::uint32_t ordered(float f) {
+  std::uint32_t bits = 0;
+  std::memcpy(&bits, &f, sizeof bits);
+  return (bits & 0x80000000U) != 0 ? ~bits : bits | 0x80000000U;
+}
+
+float from_ordered(std::uint32_t key) {
+  const std::uint32_t bits = (key & 0x80000000U) != 0 ? key & 0x7FFFFFFFU : ~key;
+  float f = 0.F;
+  std::memcpy(&f, &bits, sizeof f);
+  return f;
+}
+
+/// The smallest float in (below, above] where `reached` holds, given that it fails at `below`,
+/// holds at `above` and changes once in between: bisection over the floats themselves, so the
+/// boundary is exact (a float-by-float walk near 0 would cross billions of tiny floats).
+template <class Predicate>
+float first_float_where(float below, float above, Predicate reached) {
+  std::uint32_t low = ordered(below);
+  std::uint32_t high = ordered(above);
+  while (high - low > 1) {
+    const std::uint32_t mid = low + (high - low) / 2;
+    if (reached(from_ordered(mid))) {
+      high = mid;
+    } else {
+      low = mid;
+    }
+  }
+  return from_ordered(high);
+}
+
+}  // namespace
+
+ElevationRows::ElevationRows(const std::vector<double>& table_deg) : table_deg_(table_deg) {
+  const std::size_t n = table_deg.size();
+  for (std::size_t k = 1; k < n; ++k) sorted_ = sorted_ && table_deg[k] > table_deg[k - 1];
+  if (n < 2 || !sorted_) {
+    sorted_ = false;
+    return;
+  }
+  const double half_low = 0.5 * (table_deg[1] - table_deg[0]);
+  const double half_high = 0.5 * (table_deg[n - 1] - table_deg[n - 2]);
+  auto rad = [](double deg) { return static_cast<float>(deg / kRadToDeg); };
+  // row_of is -1 below the lowest row, then non-decreasing, then -1 above the highest row;
+  // each bracket below holds exactly one change (row centres are inside their own row).
+  boundary_.push_back(first_float_where(rad(table_deg[0] - 2.0 * half_low), rad(table_deg[0]),
+                                        [&](float a) { return row_of(table_deg, a) >= 0; }));
+  for (std::size_t k = 1; k < n; ++k) {
+    const int row = static_cast<int>(k);
+    boundary_.push_back(first_float_where(rad(table_deg[k - 1]), rad(table_deg[k]),
+                                          [&](float a) { return row_of(table_deg, a) >= row; }));
+  }
+  boundary_.push_back(first_float_where(rad(table_deg[n - 1]),
+                                        rad(table_deg[n - 1] + 2.0 * half_high),
+                                        [&](float a) { return row_of(table_deg, a) == -1; }));
+  const float low = boundary_.front();
+  const float high = boundary_.back();
+  constexpr double kMargin = 1e-5;  // rad; atan2f is within a few 1e-7 rad
+  constexpr double kRightAngle = 1.5707963267948966;
+  if (std::abs(low) + kMargin >= kRightAngle || std::abs(high) + kMargin >= kRightAngle) {
+    sorted_ = false;  // tangents would wrap: angles only
+    return;
+  }
+  for (float b : boundary_) {
+    tan_low_.push_back(std::tan(static_cast<double>(b) - kMargin));
+    tan_high_.push_back(std::tan(static_cast<double>(b) + kMargin));
+  }
+}
+
+int ElevationRows::row_of_angle(float elevation_rad) const {
+  const auto passed = static_cast<int>(
+      std::upper_bound(boundary_.begin(), boundary_.end(), elevation_rad) - boundary_.begin());
+  return passed >= 1 && passed < static_cast<int>(boundary_.size()) ? passed - 1 : -1;
+}
+
+int ElevationRows::row(float z, float horizontal) const {
+  if (!sorted_) return row_of(table_deg_, std::atan2(z, horizontal));
+  if (horizontal > 0.F) {
+    const double slope = static_cast<double>(z) / static_cast<double>(horizontal);
+    const auto passed = static_cast<std::size_t>(
+        std::upper_bound(tan_high_.begin(), tan_high_.end(), slope) - tan_high_.begin());
+    // Clear of the next boundary too: the slope alone decides.
+    if (passed == tan_low_.size() || slope < tan_low_[passed]) {
+      return passed >= 1 && passed < boundary_.size() ? static_cast<int>(passed) - 1 : -1;
+    }
+  }
+  return row_of_angle(std::atan2(z, horizontal));
 }
 
 namespace {

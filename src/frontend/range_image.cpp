@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <optional>
 
 #include "lidar_slam/frontend/elevation_table.h"
 
@@ -96,9 +97,11 @@ void project_scan(const Scan& scan, const SensorOptions& sensor, RangeImage& ima
   }
 
   const Eigen::Isometry3f mount = mount_transform(sensor.mount);
+  // Built only when needed (finding its exact boundaries takes some microseconds).
+  std::optional<ElevationRows> elevation_rows;
+  if (!scan.has_ring && scan_order_rows.empty()) elevation_rows.emplace(image.row_elevation_deg);
   const auto min_range = static_cast<float>(sensor.min_range);
   const auto max_range = static_cast<float>(sensor.max_range);
-  constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Point& p = points[i];
     const float horizontal_sq = p.x * p.x + p.y * p.y;
@@ -110,8 +113,7 @@ void project_scan(const Scan& scan, const SensorOptions& sensor, RangeImage& ima
     } else if (!scan_order_rows.empty()) {
       row = scan_order_rows[i];
     } else {
-      row = nearest_row(image.row_elevation_deg,
-                        std::atan2(p.z, std::sqrt(horizontal_sq)) * kRadToDeg);
+      row = elevation_rows->row(p.z, std::sqrt(horizontal_sq));
     }
     if (row < 0 || row >= image.rows) continue;
     const auto cell =

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "frontend/synthetic_scene.h"
 #include "lidar_slam/frontend/elevation_table.h"
@@ -46,6 +48,60 @@ TEST(ElevationTable, ExplicitTableWins) {
   EXPECT_EQ(nearest_row(table, -5.9), 1);
   EXPECT_EQ(nearest_row(table, -1.1), 1);
   EXPECT_EQ(nearest_row(table, -0.9), 2);
+}
+
+/// What projection did before ElevationRows: atan2 in float, degrees, nearest_row.
+int reference_row(const std::vector<double>& table, float z, float horizontal) {
+  return nearest_row(table, std::atan2(z, horizontal) * (180.0 / 3.14159265358979323846));
+}
+
+TEST(ElevationRows, SameRowAsNearestRowOfTheAtan2Elevation) {
+  const std::vector<std::vector<double>> tables = {
+      elevation_table(SensorOptions{}),            // VLP-16, linear
+      {-24.9, -16.0, -8.2, -1.9, -0.5, 1.0, 2.0},  // uneven spacing
+      {-10.0, -2.0, 0.0},
+      {5.0},                // one row
+      {-1.0, 3.0, 2.0},     // not increasing: nearest_row every time
+      {-89.0, 0.0, 89.0}};  // boundaries near the vertical
+  std::uint32_t state = 12345;
+  auto uniform = [&] {
+    state = state * 1664525U + 1013904223U;
+    return static_cast<float>(state >> 8) / 16777216.F;
+  };
+  for (const std::vector<double>& table : tables) {
+    const ElevationRows rows(table);
+    int mismatches = 0;
+    int checked = 0;
+    auto check = [&](float z, float h) {
+      ++checked;
+      if (rows.row(z, h) != reference_row(table, z, h)) ++mismatches;
+    };
+    // Random directions over the whole sphere and ranges from 0.1 to 100 m.
+    for (int i = 0; i < 50000; ++i) {
+      const float elevation = (uniform() - 0.5F) * 3.1415926F;
+      const float range = 0.1F + 100.F * uniform();
+      check(range * std::sin(elevation), range * std::cos(elevation));
+    }
+    // Every float angle within 300 steps of each row's middle and half-way point, where the
+    // rows change.
+    for (std::size_t k = 0; k < table.size(); ++k) {
+      for (const double deg :
+           {table[k], table[k] - 0.5 * (k > 0 ? table[k] - table[k - 1] : 1.0),
+            table[k] + 0.5 * (k + 1 < table.size() ? table[k + 1] - table[k] : 1.0)}) {
+        float a = static_cast<float>(deg * 3.14159265358979323846 / 180.0);
+        for (int step = 0; step < 300; ++step) a = std::nextafter(a, -10.F);
+        for (int step = 0; step < 600; ++step, a = std::nextafter(a, 10.F)) {
+          for (const float range : {0.7F, 13.F, 99.F}) {
+            check(range * std::sin(a), range * std::cos(a));
+          }
+        }
+      }
+    }
+    check(1.F, 0.F);  // straight up and down, and the origin
+    check(-1.F, 0.F);
+    check(0.F, 0.F);
+    EXPECT_EQ(mismatches, 0) << "table of " << table.size() << " rows, " << checked << " points";
+  }
 }
 
 /// Points laid out like KITTI's files: laser by laser from the top beam down, each laser a

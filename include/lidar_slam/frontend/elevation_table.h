@@ -16,6 +16,26 @@ std::vector<double> elevation_table(const SensorOptions& sensor);
 /// spacing beyond the lowest or highest row.
 int nearest_row(const std::vector<double>& table_deg, double elevation_deg);
 
+/// nearest_row of a return's elevation, computed as projection does (atan2 of z over the
+/// horizontal distance, in float, then degrees), for any (z, horizontal) - but with atan2 only
+/// for returns within 1e-5 rad of a row boundary: the others are placed by comparing z /
+/// horizontal with the tangents of the boundaries, which cannot disagree with atan2 that far
+/// from one. The boundaries are the float angles where nearest_row changes, found exactly.
+class ElevationRows {
+ public:
+  explicit ElevationRows(const std::vector<double>& table_deg);
+  int row(float z, float horizontal) const;
+
+ private:
+  int row_of_angle(float elevation_rad) const;
+
+  std::vector<double> table_deg_;
+  bool sorted_ = true;            ///< strictly increasing; otherwise nearest_row every time
+  std::vector<float> boundary_;   ///< smallest angle of row k - 1 (k = 0: of row 0; last: of -1)
+  std::vector<double> tan_low_;   ///< tan(boundary - 1e-5 rad)
+  std::vector<double> tan_high_;  ///< tan(boundary + 1e-5 rad)
+};
+
 /// Rows from the storage order of a cloud written laser by laser (KITTI's HDL-64E files):
 /// each laser sweeps a full turn, so a new laser starts where the azimuth wraps back. Sweeps
 /// are ordered top-down or bottom-up (decided by their mean elevation) and counted from the
