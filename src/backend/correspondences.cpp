@@ -19,16 +19,16 @@ struct Neighbourhood {
   Eigen::Matrix3d eigenvectors;  // columns, matching eigenvalues
 };
 
-Neighbourhood analyse(const FeatureIndex& map, const std::vector<int>& indices) {
+Neighbourhood analyse(const std::vector<Eigen::Vector3f>& points) {
   Neighbourhood n;
-  for (int i : indices) n.centroid += map.point(i).cast<double>();
-  n.centroid /= static_cast<double>(indices.size());
+  for (const Eigen::Vector3f& p : points) n.centroid += p.cast<double>();
+  n.centroid /= static_cast<double>(points.size());
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (int i : indices) {
-    const Eigen::Vector3d d = map.point(i).cast<double>() - n.centroid;
+  for (const Eigen::Vector3f& p : points) {
+    const Eigen::Vector3d d = p.cast<double>() - n.centroid;
     covariance += d * d.transpose();
   }
-  covariance /= static_cast<double>(indices.size());
+  covariance /= static_cast<double>(points.size());
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
   n.eigenvalues = solver.eigenvalues();
   n.eigenvectors = solver.eigenvectors();
@@ -95,18 +95,18 @@ std::vector<PlaneMatch> match_planes_scan(const FeatureCloud& flats, const Pose6
 }
 
 std::vector<LineMatch> match_edges_map(const std::vector<Eigen::Vector3f>& points,
-                                       const Pose6& pose, const FeatureIndex& map,
+                                       const Pose6& pose, const VoxelNeighbours& map,
                                        const MapMatchOptions& options) {
   std::vector<LineMatch> matches;
-  std::vector<int> idx;
+  std::vector<Eigen::Vector3f> near;
   std::vector<float> sq;
   for (const Eigen::Vector3f& p : points) {
     const Eigen::Vector3f q = transformed(pose, p);
-    map.nearest(q, options.neighbours, idx, sq);
-    if (static_cast<int>(idx.size()) < options.neighbours || sq.back() >= options.max_sq_dist) {
+    map.nearest(q, options.neighbours, near, sq);
+    if (static_cast<int>(near.size()) < options.neighbours || sq.back() >= options.max_sq_dist) {
       continue;
     }
-    const Neighbourhood n = analyse(map, idx);
+    const Neighbourhood n = analyse(near);
     if (n.eigenvalues[2] <= options.line_ratio * n.eigenvalues[1]) continue;  // not a line
     const Eigen::Vector3d direction = n.eigenvectors.col(2);
     if (options.max_line_distance > 0.0 &&
@@ -119,25 +119,25 @@ std::vector<LineMatch> match_edges_map(const std::vector<Eigen::Vector3f>& point
 }
 
 std::vector<PlaneMatch> match_planes_map(const std::vector<Eigen::Vector3f>& points,
-                                         const Pose6& pose, const FeatureIndex& map,
+                                         const Pose6& pose, const VoxelNeighbours& map,
                                          const MapMatchOptions& options) {
   std::vector<PlaneMatch> matches;
-  std::vector<int> idx;
+  std::vector<Eigen::Vector3f> near;
   std::vector<float> sq;
   for (const Eigen::Vector3f& p : points) {
-    map.nearest(transformed(pose, p), options.neighbours, idx, sq);
-    if (static_cast<int>(idx.size()) < options.neighbours || sq.back() >= options.max_sq_dist) {
+    map.nearest(transformed(pose, p), options.neighbours, near, sq);
+    if (static_cast<int>(near.size()) < options.neighbours || sq.back() >= options.max_sq_dist) {
       continue;
     }
     // A PCA fit rather than LOAM's n.x = -1 least squares, which breaks down for planes that
     // pass near the map origin.
-    const Neighbourhood n = analyse(map, idx);
+    const Neighbourhood n = analyse(near);
     if (n.eigenvalues[1] < options.min_plane_spread * n.eigenvalues[2]) continue;  // a line
     const Eigen::Vector3d normal = n.eigenvectors.col(0);
     const double offset = -normal.dot(n.centroid);
     bool planar = true;
-    for (int i : idx) {
-      if (std::abs(normal.dot(map.point(i).cast<double>()) + offset) > options.plane_tolerance) {
+    for (const Eigen::Vector3f& m : near) {
+      if (std::abs(normal.dot(m.cast<double>()) + offset) > options.plane_tolerance) {
         planar = false;
         break;
       }

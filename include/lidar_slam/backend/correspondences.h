@@ -5,6 +5,7 @@
 
 #include "lidar_slam/backend/feature_index.h"
 #include "lidar_slam/backend/pose6.h"
+#include "lidar_slam/backend/voxel_neighbours.h"
 #include "lidar_slam/frontend/features.h"
 
 namespace lidar_slam {
@@ -60,11 +61,11 @@ struct MapMatchOptions {
 
 /// LOAM scan-to-map edges: k-NN in the map, accepted when they form a line.
 std::vector<LineMatch> match_edges_map(const std::vector<Eigen::Vector3f>& points,
-                                       const Pose6& pose, const FeatureIndex& map,
+                                       const Pose6& pose, const VoxelNeighbours& map,
                                        const MapMatchOptions& options);
 /// LOAM scan-to-map planes: k-NN in the map, accepted when they fit a plane.
 std::vector<PlaneMatch> match_planes_map(const std::vector<Eigen::Vector3f>& points,
-                                         const Pose6& pose, const FeatureIndex& map,
+                                         const Pose6& pose, const VoxelNeighbours& map,
                                          const MapMatchOptions& options);
 
 }  // namespace lidar_slam

@@ -1,0 +1,62 @@
+#pragma once
+// An incrementally updated map cloud with exact k-nearest-neighbour search inside a fixed
+// radius: the local map of scan-to-map matching.
+//
+// Why not a k-d tree: the local map changes at every keyframe. Rebuilding it from all keyframes
+// (de-duplicating voxels, then building FLANN's tree) cost about 200 ms per keyframe on the
+// KITTI drive (50 keyframes, 212k points); here a keyframe costs only its own points, inserted
+// once and removed once (bench_local_map compares the two).
+//
+// Points are thinned to one per `leaf` voxel, the newest keyframe's point winning. They are
+// bucketed in cubic cells of half the search radius; a query scans the cells overlapping the
+// cube around its ball, so the search is exact. Ties are broken by insertion order, so results
+// are deterministic.
+#include <Eigen/Core>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace lidar_slam {
+
+class VoxelNeighbours {
+ public:
+  VoxelNeighbours() = default;
+  /// `leaf`: thinning voxel (0 keeps every point); `radius`: the largest search radius used.
+  VoxelNeighbours(double leaf, double radius);
+
+  /// Adds world-frame points owned by `owner` (a keyframe id).
+  void insert(const std::vector<Eigen::Vector3f>& points, int owner);
+  /// Removes the points `owner` still holds (those not replaced by a newer keyframe).
+  void remove(const std::vector<Eigen::Vector3f>& points, int owner);
+
+  /// The k nearest points within `radius` of q, nearest first; fewer when fewer lie within.
+  void nearest(const Eigen::Vector3f& q, int k, std::vector<Eigen::Vector3f>& points,
+               std::vector<float>& sq_dists) const;
+
+  std::size_t size() const { return size_; }
+  double radius() const { return radius_; }
+
+ private:
+  struct Entry {
+    Eigen::Vector3f p;
+    std::uint64_t order;  ///< insertion sequence, the tie-break
+    std::uint64_t leaf;   ///< key of its thinning voxel
+  };
+  struct Owner {
+    int keyframe;
+    std::uint64_t cell;
+  };
+
+  std::uint64_t cell_key(const Eigen::Vector3f& p) const;
+  std::uint64_t leaf_key(const Eigen::Vector3f& p) const;
+  void erase_from_cell(std::uint64_t cell, std::uint64_t leaf);
+
+  double leaf_ = 0.0, radius_ = 1.0;
+  double inv_leaf_ = 0.0, inv_cell_ = 2.0;  ///< cells are half the radius
+  std::unordered_map<std::uint64_t, std::vector<Entry>> cells_;
+  std::unordered_map<std::uint64_t, Owner> leaves_;  ///< thinning voxel -> who holds it
+  std::uint64_t next_order_ = 0;
+  std::size_t size_ = 0;
+};
+
+}  // namespace lidar_slam

@@ -1,0 +1,127 @@
+#include "lidar_slam/backend/voxel_neighbours.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lidar_slam {
+namespace {
+
+// Voxel indices packed 21 bits per axis: +-2^20 voxels, i.e. +-10 km at the smallest leaf.
+constexpr double kMinLeaf = 0.01;
+constexpr std::int64_t kHalfRange = 1 << 20;
+constexpr std::uint64_t kMask = (1U << 21) - 1;
+
+std::uint64_t pack(std::int64_t x, std::int64_t y, std::int64_t z) {
+  const auto u = [](std::int64_t v) { return static_cast<std::uint64_t>(v + kHalfRange) & kMask; };
+  return u(x) | (u(y) << 21) | (u(z) << 42);
+}
+
+std::int64_t voxel(float v, double inverse) {
+  return static_cast<std::int64_t>(std::floor(static_cast<double>(v) * inverse));
+}
+
+struct Candidate {
+  float sq;
+  std::uint64_t order;
+  const Eigen::Vector3f* p;
+  bool operator<(const Candidate& o) const { return sq != o.sq ? sq < o.sq : order < o.order; }
+};
+
+}  // namespace
+
+VoxelNeighbours::VoxelNeighbours(double leaf, double radius)
+    : leaf_(std::max(leaf, kMinLeaf)),
+      radius_(radius),
+      inv_leaf_(1.0 / leaf_),
+      inv_cell_(1.0 / radius) {}
+
+std::uint64_t VoxelNeighbours::cell_key(const Eigen::Vector3f& p) const {
+  return pack(voxel(p.x(), inv_cell_), voxel(p.y(), inv_cell_), voxel(p.z(), inv_cell_));
+}
+
+std::uint64_t VoxelNeighbours::leaf_key(const Eigen::Vector3f& p) const {
+  return pack(voxel(p.x(), inv_leaf_), voxel(p.y(), inv_leaf_), voxel(p.z(), inv_leaf_));
+}
+
+void VoxelNeighbours::erase_from_cell(std::uint64_t cell, std::uint64_t leaf) {
+  const auto it = cells_.find(cell);
+  if (it == cells_.end()) return;
+  std::vector<Entry>& entries = it->second;
+  const auto e = std::find_if(entries.begin(), entries.end(),
+                              [leaf](const Entry& x) { return x.leaf == leaf; });
+  if (e == entries.end()) return;
+  entries.erase(e);  // keeps the order of the others: results stay deterministic
+  --size_;
+  if (entries.empty()) cells_.erase(it);
+}
+
+void VoxelNeighbours::insert(const std::vector<Eigen::Vector3f>& points, int owner) {
+  for (const Eigen::Vector3f& p : points) {
+    if (!p.allFinite()) continue;
+    const std::uint64_t leaf = leaf_key(p);
+    const std::uint64_t cell = cell_key(p);
+    const auto held = leaves_.find(leaf);
+    if (held != leaves_.end()) {
+      if (held->second.keyframe == owner) continue;  // this keyframe already has the voxel
+      erase_from_cell(held->second.cell, leaf);      // the newer view replaces the older
+      held->second = {owner, cell};
+    } else {
+      leaves_.emplace(leaf, Owner{owner, cell});
+    }
+    cells_[cell].push_back({p, next_order_++, leaf});
+    ++size_;
+  }
+}
+
+void VoxelNeighbours::remove(const std::vector<Eigen::Vector3f>& points, int owner) {
+  for (const Eigen::Vector3f& p : points) {
+    if (!p.allFinite()) continue;
+    const auto held = leaves_.find(leaf_key(p));
+    if (held == leaves_.end() || held->second.keyframe != owner) continue;
+    erase_from_cell(held->second.cell, held->first);
+    leaves_.erase(held);
+  }
+}
+
+void VoxelNeighbours::nearest(const Eigen::Vector3f& q, int k, std::vector<Eigen::Vector3f>& points,
+                              std::vector<float>& sq_dists) const {
+  points.clear();
+  sq_dists.clear();
+  if (k <= 0 || !q.allFinite() || cells_.empty()) return;
+  const auto max_sq = static_cast<float>(radius_ * radius_);
+  // The cells overlapping the cube around the ball: 2 to 3 per axis with cells of half the
+  // radius, a third of the volume that 27 radius-sized cells would scan.
+  const auto r = static_cast<float>(radius_);
+  const Eigen::Vector3f lo = q.array() - r, hi = q.array() + r;
+  const std::int64_t x0 = voxel(lo.x(), inv_cell_), x1 = voxel(hi.x(), inv_cell_);
+  const std::int64_t y0 = voxel(lo.y(), inv_cell_), y1 = voxel(hi.y(), inv_cell_);
+  const std::int64_t z0 = voxel(lo.z(), inv_cell_), z1 = voxel(hi.z(), inv_cell_);
+  // The k best so far, sorted; k is small (5 to 10), so insertion beats a heap.
+  thread_local std::vector<Candidate> best;
+  best.clear();
+  const auto limit = static_cast<std::size_t>(k);
+  for (std::int64_t x = x0; x <= x1; ++x) {
+    for (std::int64_t y = y0; y <= y1; ++y) {
+      for (std::int64_t z = z0; z <= z1; ++z) {
+        const auto it = cells_.find(pack(x, y, z));
+        if (it == cells_.end()) continue;
+        for (const Entry& e : it->second) {
+          const float sq = (e.p - q).squaredNorm();
+          if (sq > max_sq) continue;
+          const Candidate c{sq, e.order, &e.p};
+          if (best.size() == limit && !(c < best.back())) continue;
+          if (best.size() < limit) best.push_back(c);
+          std::size_t i = best.size() - 1;
+          for (; i > 0 && c < best[i - 1]; --i) best[i] = best[i - 1];
+          best[i] = c;
+        }
+      }
+    }
+  }
+  for (const Candidate& c : best) {
+    points.push_back(*c.p);
+    sq_dists.push_back(c.sq);
+  }
+}
+
+}  // namespace lidar_slam
