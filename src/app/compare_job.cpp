@@ -128,9 +128,10 @@ CompareOutcome run_compare(const Config& config, const CompareRequest& request) 
     ctx.files.emplace_back(m + "/result.json", "metrics of " + m + " (per-frame errors in " + m +
                                                    "/errors.csv, the run's files beside them)");
   }
+  write_text_file((dir / "config.yaml").string(), dump_config(config));
+  // report.md is the folder's entry point: written last, so it exists only when all else does.
   write_text_file((dir / "report.md").string(),
                   compare_report_markdown(named, out.rows, out.gate, ctx));
-  write_text_file((dir / "config.yaml").string(), dump_config(config));
 
   summary << drift_table_markdown(out.rows, true) << "\n";
   for (const MethodRun& m : out.runs) summary << summarize(m.method, m.result);

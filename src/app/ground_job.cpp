@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <sstream>
 
+#include "lidar_slam/common/atomic_file.h"
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/frontend/ground_extractor.h"
 #include "lidar_slam/frontend/range_image.h"
@@ -20,11 +20,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// Whole or absent, never a .part left behind (common/atomic_file.h).
 void write_file(const fs::path& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw_input_error(path.string(), -1, "cannot open for writing");
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!out) throw_input_error(path.string(), -1, "write failed");
+  write_text_atomically(path.string(), bytes);
 }
 
 /// The labels of one frame, checked against its points. Readers drop NaN and origin points,
@@ -132,10 +130,11 @@ GroundSummary run_ground_job(const Config& config, const GroundRequest& request)
   }
 
   summary.methods = summarize_ground(summary.frames);
-  write_file(out_dir / "table.md", ground_table_markdown(summary.methods));
   write_file(out_dir / "table.csv", ground_table_csv(summary.methods));
   write_file(out_dir / "table.json", ground_table_json(summary.methods, summary.frames));
   write_file(out_dir / "frames.csv", ground_frames_csv(summary.frames));
+  // table.md is what a reader opens first: written last, it exists only when all else does.
+  write_file(out_dir / "table.md", ground_table_markdown(summary.methods));
   for (const char* name : {"table.md", "table.csv", "table.json", "frames.csv"}) {
     summary.files.push_back(name);
   }

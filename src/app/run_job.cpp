@@ -5,13 +5,13 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "lidar_slam/app/progress.h"
 #include "lidar_slam/backend/pipeline.h"
+#include "lidar_slam/common/atomic_file.h"
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/frontend/front_end.h"
 #include "lidar_slam/io/frame_source.h"
@@ -76,23 +76,14 @@ double peak_rss_mb() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux reports kilobytes
 }
 
-/// Writes through a temporary name and renames, so a crash never leaves a half-written file
-/// under the final name.
+/// Every results file goes through write_file_atomically (common/atomic_file.h): whole under its
+/// final name or absent, and no .part left behind when a write fails.
 void write_atomically(const fs::path& path, const std::function<void(const std::string&)>& write) {
-  const std::string tmp = path.string() + ".part";
-  write(tmp);
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw Error(ErrorKind::kInput, "cannot write " + path.string() + ": " + ec.message());
+  write_file_atomically(path.string(), write);
 }
 
 void write_text(const fs::path& path, const std::string& text) {
-  write_atomically(path, [&](const std::string& tmp) {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) throw Error(ErrorKind::kInput, "cannot write " + tmp);
-  });
+  write_text_atomically(path.string(), text);
 }
 
 void prepare_out_dir(const fs::path& dir, bool force) {
@@ -146,6 +137,61 @@ struct RunState {
   std::size_t mapped = 0;
 };
 
+/// The files a run writes; a --force run removes them first, so none from an earlier run can be
+/// taken for this run's.
+const char* const kRunFiles[] = {"trajectory.tum", "trajectory.kitti", "times.txt",
+                                 "config.yaml",    "map.pcd",          "run.json"};
+
+void remove_earlier_outputs(const fs::path& dir) {
+  for (const char* name : kRunFiles) {
+    std::error_code ec;
+    fs::remove(dir / name, ec);
+    if (ec) {
+      throw Error(ErrorKind::kInput,
+                  "cannot remove " + (dir / name).string() + ": " + ec.message());
+    }
+  }
+}
+
+nlohmann::json run_json(const RunRequest& request, const FrameSource& source, const RunState& state,
+                        const SlamPipeline& pipeline, const RunSummary& summary, std::size_t first,
+                        std::size_t end) {
+  nlohmann::json stages = nlohmann::json::object();
+  for (const auto& [name, stats] : state.stages) stages[name] = stats.json();
+  return {
+      {"complete", summary.complete},
+      {"frames", summary.frames},
+      {"frames_requested", end - first},
+      {"first_frame", first},
+      {"input", request.input},
+      {"time_source", source.time_source()},
+      {"ground_method", summary.ground_method},
+      {"command_line", request.command_line},
+      {"seconds", summary.seconds},
+      {"hz", summary.hz},
+      {"stage_ms", stages},
+      {"features_mean", state.features.mean(summary.frames)},
+      {"degenerate_frames", summary.degenerate_frames},
+      {"skipped_frames", summary.skipped_frames},
+      {"mapped_frames", state.mapped},
+      {"keyframes", pipeline.map().keyframe_count()},
+      {"path_length_m", summary.path_length_m},
+      {"peak_rss_mb", peak_rss_mb()},
+  };
+}
+
+/// run.json first says "complete": false; only the last write of a finished run replaces it.
+/// A run that dies or fails to write its results thus leaves a folder marked incomplete, and
+/// an unwritable folder is found before the frames are processed, not after.
+void mark_incomplete(const fs::path& dir, const RunRequest& request, const FrameSource& source,
+                     const SlamPipeline& pipeline, const RunSummary& summary, std::size_t first,
+                     std::size_t end) {
+  RunSummary started = summary;
+  started.complete = false;
+  write_text(dir / "run.json",
+             run_json(request, source, RunState{}, pipeline, started, first, end).dump(2) + "\n");
+}
+
 void write_outputs(const fs::path& dir, const Config& config, const RunRequest& request,
                    const FrameSource& source, const RunState& state, const SlamPipeline& pipeline,
                    const RunSummary& summary, std::size_t first, std::size_t end) {
@@ -167,29 +213,8 @@ void write_outputs(const fs::path& dir, const Config& config, const RunRequest& 
     }
     write_atomically(dir / "map.pcd", [&](const std::string& p) { write_pcd(p, points); });
   }
-  nlohmann::json stages;
-  for (const auto& [name, stats] : state.stages) stages[name] = stats.json();
-  const nlohmann::json run = {
-      {"complete", summary.complete},
-      {"frames", summary.frames},
-      {"frames_requested", end - first},
-      {"first_frame", first},
-      {"input", request.input},
-      {"time_source", source.time_source()},
-      {"ground_method", summary.ground_method},
-      {"command_line", request.command_line},
-      {"seconds", summary.seconds},
-      {"hz", summary.hz},
-      {"stage_ms", stages},
-      {"features_mean", state.features.mean(summary.frames)},
-      {"degenerate_frames", summary.degenerate_frames},
-      {"skipped_frames", summary.skipped_frames},
-      {"mapped_frames", state.mapped},
-      {"keyframes", pipeline.map().keyframe_count()},
-      {"path_length_m", summary.path_length_m},
-      {"peak_rss_mb", peak_rss_mb()},
-  };
-  write_text(dir / "run.json", run.dump(2) + "\n");
+  write_text(dir / "run.json",
+             run_json(request, source, state, pipeline, summary, first, end).dump(2) + "\n");
 }
 
 }  // namespace
@@ -212,6 +237,7 @@ RunSummary run_slam(const Config& base_config, const RunRequest& request) {
   }
   const fs::path dir(request.out_dir);
   prepare_out_dir(dir, request.force);
+  remove_earlier_outputs(dir);
 
   const FrontEnd front_end(config);
   SlamPipeline pipeline(config);
@@ -219,6 +245,7 @@ RunSummary run_slam(const Config& base_config, const RunRequest& request) {
   RunSummary summary;
   summary.out_dir = request.out_dir;
   summary.ground_method = config.ground.method;
+  mark_incomplete(dir, request, source, pipeline, summary, first, end);
 
   StopOnSignal stop;
   ProgressBar progress(request.quiet ? nullptr : &std::cerr, end - first);

@@ -1,9 +1,9 @@
 #include "lidar_slam/report/drift_report.h"
 
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
+#include "lidar_slam/common/atomic_file.h"
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/report/svg_plot.h"
 
@@ -152,10 +152,7 @@ std::string compare_report_markdown(const std::vector<NamedResult>& results,
 }
 
 void write_text_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw_input_error(path, -1, "cannot write file");
-  out << text;
-  if (!out.flush()) throw_input_error(path, -1, "write failed");
+  write_text_atomically(path, text);
 }
 
 }  // namespace lidar_slam

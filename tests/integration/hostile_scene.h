@@ -138,4 +138,18 @@ inline void write_sequence(Sequence& seq, const std::filesystem::path& dir) {
   seq.dir = dir;
 }
 
+/// 20 frames of the street 0.5 m apart, with their ground truth in dir/poses.tum (for the
+/// commands that score a run: compare, eval).
+inline std::filesystem::path street_sequence(const std::filesystem::path& dir) {
+  Sequence seq = drive(street(), 20, 0.5);
+  write_sequence(seq, dir);
+  std::ofstream gt(dir / "poses.tum");
+  for (std::size_t i = 0; i < seq.times.size(); ++i) {
+    char line[128];
+    std::snprintf(line, sizeof line, "%.17g %.17g 0 0 0 0 0 1\n", seq.times[i], 0.5 * i);
+    gt << line;
+  }
+  return dir;
+}
+
 }  // namespace lidar_slam::hostile

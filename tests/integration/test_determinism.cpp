@@ -16,13 +16,17 @@
 #include "cli_process.h"
 #include "hostile_scene.h"
 #include "lidar_slam/common/error.h"
+#include "output_files.h"
 
 namespace lidar_slam {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::bytes;
 using testing::ChildOptions;
 using testing::CliProcess;
+using testing::files_under;
+using testing::without_timing;
 
 const std::string kConfig = std::string(LIDAR_SLAM_SOURCE_DIR) + "/configs/vlp16.yaml";
 
@@ -32,34 +36,6 @@ fs::path scratch(const std::string& name) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
-}
-
-std::string bytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-// Measured, not computed from the input: wall-clock times, rates, memory, and the command
-// line (it names the output folder, which differs between the two runs).
-bool is_timing_key(const std::string& key) {
-  static const std::set<std::string> kKeys{"seconds",          "hz",           "stage_ms",
-                                           "peak_rss_mb",      "command_line", "wall_seconds",
-                                           "frames_per_second"};
-  return kKeys.count(key) > 0;
-}
-
-nlohmann::json without_timing(nlohmann::json j) {
-  if (j.is_object()) {
-    nlohmann::json out = nlohmann::json::object();
-    for (auto it = j.begin(); it != j.end(); ++it) {
-      if (!is_timing_key(it.key())) out[it.key()] = without_timing(it.value());
-    }
-    return out;
-  }
-  if (j.is_array()) {
-    for (auto& item : j) item = without_timing(item);
-  }
-  return j;
 }
 
 std::vector<std::string> split(const std::string& line, char separator) {
@@ -95,15 +71,6 @@ std::string without_speed(const std::string& text, char separator) {
   return out;
 }
 
-// Every file under dir, by path relative to it.
-std::map<std::string, fs::path> files_under(const fs::path& dir) {
-  std::map<std::string, fs::path> files;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = e.path();
-  }
-  return files;
-}
-
 // Compares two results folders file by file; returns how many files were compared.
 std::size_t expect_same_outputs(const fs::path& a, const fs::path& b) {
   const auto fa = files_under(a), fb = files_under(b);
@@ -131,19 +98,6 @@ std::size_t expect_same_outputs(const fs::path& a, const fs::path& b) {
   return compared;
 }
 
-// 20 frames of the synthetic street, with its ground truth as a TUM file for compare.
-fs::path street_sequence(const fs::path& dir) {
-  hostile::Sequence seq = hostile::drive(hostile::street(), 20, 0.5);
-  hostile::write_sequence(seq, dir);
-  std::ofstream gt(dir / "poses.tum");
-  for (std::size_t i = 0; i < seq.times.size(); ++i) {
-    char line[128];
-    std::snprintf(line, sizeof line, "%.17g %.17g 0 0 0 0 0 1\n", seq.times[i], 0.5 * i);
-    gt << line;
-  }
-  return dir;
-}
-
 int run_cli(const std::vector<std::string>& args, const std::string& threads) {
   ChildOptions options;
   options.env = {"OMP_NUM_THREADS=" + threads};
@@ -155,7 +109,7 @@ int run_cli(const std::vector<std::string>& args, const std::string& threads) {
 
 TEST(Determinism, RunTwiceGivesIdenticalOutputs) {
   const fs::path dir = scratch("run");
-  const fs::path input = street_sequence(dir / "input");
+  const fs::path input = hostile::street_sequence(dir / "input");
   for (const char* n : {"1", "2"}) {
     run_cli({"run", "--config", kConfig, "--input", input.string(), "--out",
              (dir / (std::string("out") + n)).string(), "--quiet", "--save-map"},
@@ -169,7 +123,7 @@ TEST(Determinism, RunTwiceGivesIdenticalOutputs) {
 
 TEST(Determinism, CompareTwiceGivesIdenticalOutputs) {
   const fs::path dir = scratch("compare");
-  const fs::path input = street_sequence(dir / "input");
+  const fs::path input = hostile::street_sequence(dir / "input");
   for (const char* n : {"1", "2"}) {
     run_cli({"compare", "--config", kConfig, "--input", input.string(), "--gt-poses",
              (input / "poses.tum").string(), "--out", (dir / (std::string("out") + n)).string(),

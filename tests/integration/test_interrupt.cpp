@@ -137,7 +137,8 @@ TEST(FailedRun, OutputBelowAFileCannotBeCreated) {
 }
 
 // RLIMIT_FSIZE makes every write past 2000 bytes fail with EFBIG, as a full disk would (the
-// trajectory of 30 frames is larger). The run must fail loudly and present nothing as done.
+// trajectory of 30 frames is larger). The run must fail loudly, present nothing as done and
+// leave no .part file (test_failed_writes.cpp fails each write in turn, for every command).
 TEST(FailedRun, FullDiskIsAClearErrorAndNothingIsPresentedAsComplete) {
   const fs::path dir = scratch("full_disk");
   const fs::path input = small_sequence(dir / "input");
@@ -146,12 +147,13 @@ TEST(FailedRun, FullDiskIsAClearErrorAndNothingIsPresentedAsComplete) {
   options.file_size_limit = 2000;
   CliProcess child(run_args(input, out, "configs/vlp16.yaml"), options);
   expect_clear_failure(child, "full disk");
-  if (fs::exists(out / "run.json")) {
-    std::ifstream json_file(out / "run.json");
-    const nlohmann::json run = nlohmann::json::parse(json_file, nullptr, false);
-    ASSERT_FALSE(run.is_discarded()) << "run.json is half-written";
-    EXPECT_EQ(run.at("complete"), false);
-  }
+  // run.json is written (incomplete) before the first frame, so the folder says what it is.
+  std::ifstream json_file(out / "run.json");
+  ASSERT_TRUE(json_file) << "no run.json: the folder is not marked incomplete";
+  const nlohmann::json run = nlohmann::json::parse(json_file, nullptr, false);
+  ASSERT_FALSE(run.is_discarded()) << "run.json is half-written";
+  EXPECT_EQ(run.at("complete"), false);
+  EXPECT_TRUE(part_files(out).empty()) << part_files(out).front() << " left behind";
   // A file under its final name must be whole: the trajectory is too big for the limit, so it
   // may not exist at all (a truncated trajectory.tum would read as a shorter run).
   EXPECT_FALSE(fs::exists(out / "trajectory.tum"));

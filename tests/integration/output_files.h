@@ -1,0 +1,53 @@
+#pragma once
+// Reading results folders in the integration tests: bytes, the files of a folder, and JSON
+// without the fields that are measured rather than computed (they differ between runs).
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+namespace lidar_slam::testing {
+
+inline std::string bytes(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+/// Every regular file under dir, by path relative to it (sorted).
+inline std::map<std::string, std::filesystem::path> files_under(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::map<std::string, fs::path> files;
+  if (!fs::is_directory(dir)) return files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = e.path();
+  }
+  return files;
+}
+
+/// Measured, not computed from the input: wall-clock times, rates, memory, and the command
+/// line (it names the output folder, which differs between two runs).
+inline bool is_timing_key(const std::string& key) {
+  static const std::set<std::string> kKeys{"seconds",          "hz",           "stage_ms",
+                                           "peak_rss_mb",      "command_line", "wall_seconds",
+                                           "frames_per_second"};
+  return kKeys.count(key) > 0;
+}
+
+inline nlohmann::json without_timing(nlohmann::json j) {
+  if (j.is_object()) {
+    nlohmann::json out = nlohmann::json::object();
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      if (!is_timing_key(it.key())) out[it.key()] = without_timing(it.value());
+    }
+    return out;
+  }
+  if (j.is_array()) {
+    for (auto& item : j) item = without_timing(item);
+  }
+  return j;
+}
+
+}  // namespace lidar_slam::testing

@@ -1,0 +1,185 @@
+// Results folders on a full disk, for every command that writes one (run, compare, eval,
+// ground). Whichever write fails, the command ends with a clear error (exit 2, naming the
+// folder), leaves no .part file, and every file it does leave is whole: identical to the
+// same file of a successful run (up to measured timings). The folder's entry point (run.json
+// with "complete": true, report.md, table.md) exists only when every other file does.
+//
+// RLIMIT_FSIZE stands in for the full disk (cli_process.h). With the limit one byte below the
+// size a file has in a successful run, writing that file (or a larger one before it) fails;
+// trying the limit of every file makes each write in turn the one that fails.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "cli_process.h"
+#include "hostile_scene.h"
+#include "lidar_slam/common/error.h"
+#include "output_files.h"
+
+namespace lidar_slam {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::bytes;
+using testing::ChildOptions;
+using testing::CliProcess;
+using testing::files_under;
+using testing::without_timing;
+
+const std::string kConfig = std::string(LIDAR_SLAM_SOURCE_DIR) + "/configs/vlp16.yaml";
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir =
+      fs::path(LIDAR_SLAM_DATA_DIR).parent_path() / "test_scratch" / "failed_writes" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+/// The street input, shared by the tests of this file (written once per process).
+const fs::path& street() {
+  static const fs::path input = hostile::street_sequence(scratch("input") / "street");
+  return input;
+}
+
+struct Outcome {
+  int code = -1;
+  std::string err;
+};
+
+Outcome run_cli(std::vector<std::string> args, const fs::path& out, rlim_t file_size_limit) {
+  args.push_back("--out");
+  args.push_back(out.string());
+  ChildOptions options;
+  options.file_size_limit = file_size_limit;
+  CliProcess child(args, options);
+  Outcome o;
+  o.code = child.wait(600);
+  o.err = child.stderr_text();
+  return o;
+}
+
+/// run.json of a run that did not finish: whatever else it says, it says so.
+bool is_complete_run_json(const fs::path& file) {
+  const nlohmann::json j = nlohmann::json::parse(bytes(file), nullptr, false);
+  return !j.is_discarded() && j.value("complete", false);
+}
+
+/// One limit per file of the successful run, each one byte below that file's size, smallest
+/// first (a limit of 0 would mean no limit).
+std::vector<rlim_t> limits_failing_each_file(const std::map<std::string, fs::path>& files) {
+  std::set<rlim_t> limits;
+  for (const auto& [name, path] : files) {
+    const auto size = fs::file_size(path);
+    if (size > 1) limits.insert(static_cast<rlim_t>(size - 1));
+  }
+  return {limits.begin(), limits.end()};
+}
+
+// `file` (left by the failed command) against `good` (the same file of the successful run).
+void expect_whole(const std::string& name, const fs::path& file, const fs::path& good) {
+  if (fs::path(name).extension() != ".json") {
+    EXPECT_TRUE(bytes(file) == bytes(good)) << name << " differs from the successful run's";
+    return;
+  }
+  const nlohmann::json left = nlohmann::json::parse(bytes(file), nullptr, false);
+  ASSERT_FALSE(left.is_discarded()) << name << " is half-written";
+  if (fs::path(name).filename() == "run.json" && !left.value("complete", false)) return;
+  EXPECT_EQ(without_timing(left), without_timing(nlohmann::json::parse(bytes(good)))) << name;
+}
+
+/// Runs `args` once without a limit, then once with each limit of limits_failing_each_file,
+/// into the same folder name (files that name the folder, e.g. report.md, then compare byte
+/// for byte), and checks what every failed run leaves. `entry` is the folder's entry point.
+void expect_no_half_written_results(const std::string& test, const std::vector<std::string>& args,
+                                    const std::string& entry) {
+  const fs::path dir = scratch(test);
+  const fs::path out = dir / "out";
+  const Outcome ok = run_cli(args, out, 0);
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  const fs::path good_dir = dir / "good";
+  fs::rename(out, good_dir);
+  const auto good = files_under(good_dir);
+  ASSERT_TRUE(good.count(entry)) << entry << " missing from the successful run";
+
+  const std::vector<rlim_t> limits = limits_failing_each_file(good);
+  ASSERT_GE(limits.size(), 3U);
+  for (const rlim_t limit : limits) {
+    SCOPED_TRACE("file size limit " + std::to_string(limit) + " bytes");
+    fs::remove_all(out);
+    const Outcome failed = run_cli(args, out, limit);
+    EXPECT_EQ(failed.code, exit_code::kBadInput) << failed.err;
+    EXPECT_NE(failed.err.find("lidar_slam: error"), std::string::npos) << failed.err;
+    EXPECT_NE(failed.err.find(out.string()), std::string::npos) << failed.err;
+
+    const auto left = files_under(out);
+    for (const auto& [name, path] : left) {
+      EXPECT_NE(fs::path(name).extension(), ".part") << name << " left behind";
+      const auto same = good.find(name);
+      if (same == good.end()) {
+        ADD_FAILURE() << name << " is not a file of the successful run";
+        continue;
+      }
+      expect_whole(name, path, same->second);
+    }
+    const bool entry_present = left.count(entry) > 0 && (fs::path(entry).filename() != "run.json" ||
+                                                         is_complete_run_json(out / entry));
+    EXPECT_FALSE(entry_present) << entry << " presents the folder as complete, yet a write failed";
+  }
+}
+
+TEST(FullDisk, RunLeavesOnlyWholeFilesAndRunJsonSaysIncomplete) {
+  expect_no_half_written_results(
+      "run", {"run", "--config", kConfig, "--input", street().string(), "--quiet", "--save-map"},
+      "run.json");
+}
+
+TEST(FullDisk, CompareLeavesOnlyWholeFilesAndNoReport) {
+  expect_no_half_written_results(
+      "compare",
+      {"compare", "--config", kConfig, "--input", street().string(), "--gt-poses",
+       (street() / "poses.tum").string(), "--methods", "lego", "--quiet"},
+      "report.md");
+}
+
+TEST(FullDisk, EvalLeavesOnlyWholeFilesAndNoReport) {
+  const std::string poses = (street() / "poses.tum").string();
+  expect_no_half_written_results(
+      "eval", {"eval", "--config", kConfig, "--trajectory", poses, "--gt-poses", poses},
+      "report.md");
+}
+
+TEST(FullDisk, GroundLeavesOnlyWholeFilesAndNoTable) {
+  expect_no_half_written_results("ground",
+                                 {"ground", "--config", kConfig, "--input", street().string(),
+                                  "--methods", "lego,refined,gpf", "--quiet"},
+                                 "table.md");
+}
+
+// --force into a finished folder, then the disk fills: the earlier run's files must not pass
+// for this run's results.
+TEST(FullDisk, ForcedRerunThatFailsLeavesNoEarlierResultLookingCurrent) {
+  const fs::path out = scratch("force") / "out";
+  const std::vector<std::string> args = {
+      "run", "--config", kConfig, "--input", street().string(), "--quiet", "--force"};
+  ASSERT_EQ(run_cli(args, out, 0).code, 0);
+  ASSERT_TRUE(is_complete_run_json(out / "run.json"));
+  const auto trajectory_size = fs::file_size(out / "trajectory.tum");
+
+  const Outcome failed = run_cli(args, out, static_cast<rlim_t>(trajectory_size - 1));
+  EXPECT_EQ(failed.code, exit_code::kBadInput) << failed.err;
+  EXPECT_FALSE(is_complete_run_json(out / "run.json"));
+  EXPECT_TRUE(fs::exists(out / "run.json")) << "the folder is not marked incomplete";
+  EXPECT_FALSE(fs::exists(out / "trajectory.tum")) << "the earlier run's trajectory is left";
+  for (const auto& [name, path] : files_under(out)) {
+    EXPECT_NE(fs::path(name).extension(), ".part") << name << " left behind";
+  }
+}
+
+}  // namespace
+}  // namespace lidar_slam
