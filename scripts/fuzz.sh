@@ -36,6 +36,11 @@ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPI
 export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 
+# One fuzzer on one core (LIDAR_SLAM_FUZZ_CPU, default 1): the other core stays free for
+# builds and tests of the engineers sharing the machine.
+pin=()
+command -v taskset > /dev/null && pin=(taskset -c "${LIDAR_SLAM_FUZZ_CPU:-1}")
+
 commit=$(git -C "$root" rev-parse --short HEAD 2> /dev/null || echo unknown)
 stamp=$(date -u +%Y-%m-%dT%H:%MZ)
 rows=()
@@ -56,7 +61,7 @@ for t in "${targets[@]}"; do
   # -timeout: one input taking 10 s is a hang; -rss_limit_mb: a parser that sizes a buffer from
   # a header must not be able to take more than 2 GB; both end the run with an artifact.
   set +e
-  "$build/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  "${pin[@]}" "$build/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$artifacts/" "$corpus" "$seeds" > "$log" 2>&1
   status=$?
   set -e

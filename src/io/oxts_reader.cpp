@@ -125,6 +125,12 @@ GpsFix read_record(const fs::path& file, std::size_t index) {
   }
   if (values.empty()) throw_input_error(name, 1, "empty record");
 
+  // Out of range, GeographicLib's ENU conversion returns NaN (found by fuzz_oxts).
+  if (std::fabs(values[kLat]) > 90.0 || std::fabs(values[kLon]) > 180.0) {
+    throw_input_error(
+        name, static_cast<std::int64_t>(value_line),
+        "lat/lon " + csv_text::format("%g %g", values[kLat], values[kLon]) + " out of range");
+  }
   GpsFix fix;
   fix.line = index;
   fix.lat_deg = values[kLat];

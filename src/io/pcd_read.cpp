@@ -5,7 +5,9 @@
 #include <pcl/io/pcd_io.h>
 
 #include <cstring>
+#include <exception>
 #include <fstream>
+#include <new>
 #include <optional>
 
 #include "lidar_slam/common/error.h"
@@ -90,6 +92,31 @@ std::int64_t count_ascii_lines(const std::string& path, const detail::PcdLayout&
   return lines;
 }
 
+/// Each ASCII row PCL will read must hold exactly the values the header promises: PCL's own
+/// handling of short or long rows misbehaves (fuzz_pcd: a multi-exabyte string allocation,
+/// std::length_error), so such rows are an input error at their line before PCL sees them.
+void check_ascii_rows(const std::string& path, const detail::PcdLayout& layout) {
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(layout.data_offset));
+  std::int64_t line_number = layout.data_line;
+  std::uint64_t rows = 0;
+  for (std::string line; rows < layout.points && std::getline(in, line);) {
+    ++line_number;
+    std::uint64_t values = 0;
+    for (std::size_t at = line.find_first_not_of(" \t\r"); at != std::string::npos;
+         at = line.find_first_not_of(" \t\r", line.find_first_of(" \t\r", at))) {
+      ++values;
+    }
+    if (values == 0) continue;  // PCL skips blank lines too
+    ++rows;
+    if (values != layout.values) {
+      throw_input_error(path, line_number,
+                        "the row has " + std::to_string(values) + " values, the header promises " +
+                            std::to_string(layout.values) + " per point");
+    }
+  }
+}
+
 // Binary data is the packed points as they are, so one bulk read replaces PCL's copy loop
 // (faster than PCL reading its untyped blob alone, let alone typed points; measured in
 // tests/bench/bench_pcd_read.cpp).
@@ -118,7 +145,15 @@ pcl::PCLPointCloud2 read_blob_with_pcl(const std::string& path, const detail::Pc
   Eigen::Vector4f origin;
   Eigen::Quaternionf orientation;
   int version = 0;
-  if (pcl::PCDReader().read(path, blob, origin, orientation, version) == 0) return blob;
+  try {
+    if (pcl::PCDReader().read(path, blob, origin, orientation, version) == 0) return blob;
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {
+    // PCL throws on some malformed ASCII bodies (std::length_error, found by fuzz_pcd).
+    throw_input_error(
+        path, -1, "PCL could not read the " + layout.data + " data (malformed: " + e.what() + ")");
+  }
   if (layout.data == "ascii") {
     const std::int64_t lines = count_ascii_lines(path, layout);
     if (static_cast<std::uint64_t>(lines) != layout.points) {
@@ -132,6 +167,7 @@ pcl::PCLPointCloud2 read_blob_with_pcl(const std::string& path, const detail::Pc
 
 pcl::PCLPointCloud2 read_blob(const std::string& path, const detail::PcdLayout& layout) {
   if (layout.data == "binary") return read_binary_blob(path, layout);
+  if (layout.data == "ascii") check_ascii_rows(path, layout);
   return read_blob_with_pcl(path, layout);
 }
 
