@@ -22,3 +22,9 @@ odometry:
   deskew: false
 mapping:
   every_n_frames: 1
+  # The HDL-64E gives four times the VLP-16's points: a keyframe every metre and map voxels
+  # twice LeGO's size keep the local map (and the time per frame) in the same range.
+  # Measured on drive 0005 (docs/PERFORMANCE.md): 0.70 % -> 0.58 % drift, 16 -> 25 Hz.
+  keyframe_distance: 1.0
+  corner_leaf: 0.4
+  surf_leaf: 0.8
