@@ -1,0 +1,138 @@
+// The back end's accuracy targets on simulated sequences with exact ground truth, end to end
+// through the CLI: `simulate`, `run`, `eval --gt-poses`.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path work_dir() {
+  return fs::temp_directory_path() / ("lidar_slam_test_sim_drift_" + std::to_string(getpid()));
+}
+
+int shell(const std::string& cmd) {
+  const int status = std::system((cmd + " > /dev/null 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+fs::path simulate(const std::string& scenario, int frames) {
+  const fs::path out = work_dir() / (scenario + "_" + std::to_string(frames));
+  if (fs::exists(out / "poses.tum")) return out;
+  fs::remove_all(out);
+  EXPECT_EQ(shell(std::string(LIDAR_SLAM_BINARY) + " simulate --scenario " + LIDAR_SLAM_SOURCE_DIR +
+                  "/data_samples/scenarios/" + scenario + ".yaml --frames " +
+                  std::to_string(frames) + " --out " + out.string()),
+            0);
+  return out;
+}
+
+/// Runs `method` on the sequence; returns the folder holding trajectory.tum and run.json.
+fs::path run(const fs::path& sequence, const std::string& method) {
+  const fs::path out = work_dir() / (sequence.filename().string() + "_" + method);
+  fs::remove_all(out);
+  EXPECT_EQ(shell(std::string(LIDAR_SLAM_BINARY) + " run --quiet --config " +
+                  (sequence / "config.yaml").string() + " --input " + sequence.string() +
+                  " --ground " + method + " --out " + out.string()),
+            0);
+  return out;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+/// Final drift (% of distance) of a run against the simulator's poses.
+double drift_pct(const fs::path& sequence, const fs::path& run_dir) {
+  const fs::path eval = run_dir / "eval";
+  EXPECT_EQ(shell(std::string(LIDAR_SLAM_BINARY) + " eval --trajectory " +
+                  (run_dir / "trajectory.tum").string() + " --gt-poses " +
+                  (sequence / "poses.tum").string() + " --out " + eval.string()),
+            0);
+  const nlohmann::json r = read_json(eval / "result.json");
+  std::printf("%s %s: drift %.3f %% of %.1f m\n", sequence.filename().c_str(),
+              run_dir.filename().c_str(), r["drift_pct"].get<double>(),
+              r["distance_m"].get<double>());
+  return r["drift_pct"].get<double>();
+}
+
+struct Position {
+  double x, y, z;
+};
+
+std::vector<Position> read_tum_positions(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<Position> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    double t = 0, x = 0, y = 0, z = 0;
+    if (std::sscanf(line.c_str(), "%lf %lf %lf %lf", &t, &x, &y, &z) == 4) out.push_back({x, y, z});
+  }
+  return out;
+}
+
+double step(const Position& a, const Position& b) {
+  return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
+                   (a.z - b.z) * (a.z - b.z));
+}
+
+// Issue target: final drift under 1 % for refined. 200 frames: 34 m of campus (a ramp, turns,
+// buildings, trees) and 118 m of the off-road trail (rolling ground, tilted mount).
+// Measured 2026-12-13: campus_slopes 0.24 %, offroad_atv 0.57 %.
+TEST(SimulatedDrift, RefinedStaysUnderOnePercentOnCampusSlopes) {
+  const fs::path seq = simulate("campus_slopes", 200);
+  EXPECT_LT(drift_pct(seq, run(seq, "refined")), 1.0);
+}
+
+TEST(SimulatedDrift, RefinedStaysUnderOnePercentOnOffroadAtv) {
+  const fs::path seq = simulate("offroad_atv", 200);
+  EXPECT_LT(drift_pct(seq, run(seq, "refined")), 1.0);
+}
+
+// The corridor's first 400 frames (40 m between bare walls) leave the motion along its axis
+// unobserved: no method may produce a NaN or jump, the weak direction must be reported, and
+// the directions the walls and floor do observe (across the corridor) must stay right.
+class CorridorDegeneracy : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CorridorDegeneracy, FiniteSmoothPosesAndTheWeakDirectionReported) {
+  const fs::path seq = simulate("indoor_corridor", 400);
+  const fs::path out = run(seq, GetParam());
+  const nlohmann::json r = read_json(out / "run.json");
+  EXPECT_EQ(r["frames"].get<int>(), 400);
+  EXPECT_GT(r["degenerate_frames"].get<int>(), 0);
+  const std::vector<Position> est = read_tum_positions(out / "trajectory.tum");
+  const std::vector<Position> truth = read_tum_positions(seq / "poses.tum");
+  ASSERT_EQ(est.size(), 400U);
+  ASSERT_EQ(truth.size(), 400U);
+  double max_true_step = 0.0;
+  for (std::size_t i = 1; i < truth.size(); ++i) {
+    max_true_step = std::max(max_true_step, step(truth[i], truth[i - 1]));
+  }
+  for (std::size_t i = 0; i < est.size(); ++i) {
+    ASSERT_TRUE(std::isfinite(est[i].x) && std::isfinite(est[i].y) && std::isfinite(est[i].z))
+        << "frame " << i;
+    if (i > 0) {
+      EXPECT_LT(step(est[i], est[i - 1]), 3.0 * max_true_step) << "jump at frame " << i;
+    }
+    // The corridor runs along x from the start pose; y is observed by the walls.
+    EXPECT_LT(std::abs(est[i].y - (truth[i].y - truth[0].y)), 0.2) << "frame " << i;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryMethod, CorridorDegeneracy,
+                         ::testing::Values("lego", "refined", "gpf"));
+
+}  // namespace
