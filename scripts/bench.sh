@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Measures speed, memory and accuracy and writes docs/PERFORMANCE.md.
+# Measures speed, memory and accuracy and writes them into docs/PERFORMANCE.md, between the
+# markers <!-- bench.sh:begin --> and <!-- bench.sh:end --> (the rest of the file is prose).
 #   scripts/bench.sh [BUILD_DIR]     (default: build-bench; Release, benchmarks on)
 # Every Google Benchmark binary built from tests/bench/ runs, then `lidar_slam run` on the real
 # KITTI drive (whole pipeline, one core via taskset) and on a simulated VLP-16 sequence.
@@ -32,21 +33,24 @@ run_drive() {  # ground method
   rm -rf "$out/kitti_$1"
   /usr/bin/time -v -o "$out/kitti_$1.time" $one_core "$build/lidar_slam" run --quiet \
     --config "$here/configs/hdl64e_kitti.yaml" --input "$drive" --ground "$1" \
-    --out "$out/kitti_$1" 2>"$out/kitti_$1.log"
+    --out "$out/kitti_$1" 2>"$out/kitti_$1.log" &&
+    "$build/lidar_slam" eval --trajectory "$out/kitti_$1/trajectory.tum" --gps "$drive/oxts" \
+      --out "$out/kitti_$1/eval" >/dev/null 2>&1
 }
 for g in refined lego gpf; do echo "== run $g" >&2; run_drive "$g" || true; done
 
-# A simulated VLP-16 sequence (when the simulator and the scenario exist).
+# A simulated VLP-16 sequence of 1000 frames (the memory target is for 1000 frames): the first
+# 1000 of the off-road trail, about 580 m.
 sim_ok=0
-if [ -f "$here/data_samples/scenarios/campus_slopes.yaml" ]; then
-  echo "== simulate + run VLP-16" >&2
-  rm -rf "$out/sim" "$out/sim_run"
-  if "$build/lidar_slam" simulate --scenario "$here/data_samples/scenarios/campus_slopes.yaml" \
-      --out "$out/sim" >/dev/null 2>&1; then
-    cfg="$out/sim/config.yaml"; [ -f "$cfg" ] || cfg="$here/configs/vlp16.yaml"
-    /usr/bin/time -v -o "$out/sim_run.time" $one_core "$build/lidar_slam" run --quiet \
-      --config "$cfg" --input "$out/sim" --out "$out/sim_run" 2>"$out/sim_run.log" && sim_ok=1
-  fi
+echo "== simulate + run VLP-16, 1000 frames" >&2
+rm -rf "$out/sim" "$out/sim_run"
+if "$build/lidar_slam" simulate --scenario "$here/data_samples/scenarios/offroad_atv.yaml" \
+    --frames 1000 --out "$out/sim" >/dev/null 2>&1; then
+  /usr/bin/time -v -o "$out/sim_run.time" $one_core "$build/lidar_slam" run --quiet \
+    --config "$out/sim/config.yaml" --input "$out/sim" --out "$out/sim_run" \
+    2>"$out/sim_run.log" && sim_ok=1
+  "$build/lidar_slam" eval --trajectory "$out/sim_run/trajectory.tum" \
+    --gt-poses "$out/sim/poses.tum" --out "$out/sim_run/eval" >/dev/null 2>&1 || true
 fi
 
 python3 - "$out" "$doc" "$sim_ok" <<'PY'
@@ -72,17 +76,24 @@ def cpu_s(path):
         return u + s
     except (OSError, AttributeError):
         return float("nan")
+def drift(run_dir):
+    try:
+        r = json.load(open(os.path.join(run_dir, "eval", "result.json")))
+        return f"{r['drift_pct']:.3f} % of {r['distance_m']:.1f} m"
+    except (OSError, KeyError, ValueError):
+        return "-"
 L = []
-L.append("# Performance\n")
-L.append("Written by `scripts/bench.sh`; every number below is measured by that script.\n")
+L.append("<!-- bench.sh:begin -->")
+L.append("## Measured by `scripts/bench.sh`\n")
+L.append("Every number in this section is written by that script.\n")
 L.append(f"- Date: {datetime.datetime.utcnow().strftime('%Y-%m-%d %H:%M UTC')}")
 L.append(f"- Machine: {nproc} cores, {cpu}; load average at the end {' '.join(load)}")
 L.append("- Build: Release; runs pinned to one core with `taskset -c 0` when available.")
 L.append("- The machine is shared: wall-clock rates suffer when other jobs run, so the CPU-time rate")
 L.append("  (frames / (user + sys seconds)) is given too; it is the single-core throughput.\n")
-L.append("## `lidar_slam run` on KITTI 2011_09_26_drive_0005 (154 HDL-64E frames)\n")
-L.append("| ground | frames | complete | wall Hz | CPU Hz | read | projection | ground | segmentation | features | odometry | mapping | degenerate | skipped | path m | peak RSS MB |")
-L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+L.append("### `lidar_slam run` on KITTI 2011_09_26_drive_0005 (154 HDL-64E frames)\n")
+L.append("| ground | frames | complete | wall Hz | CPU Hz | read | projection | ground | segmentation | features | odometry | mapping | degenerate | skipped | path m | peak RSS MB | drift vs OXTS INS |")
+L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for g in ["refined", "lego", "gpf"]:
     p = os.path.join(out, f"kitti_{g}", "run.json")
     if not os.path.exists(p):
@@ -90,17 +101,27 @@ for g in ["refined", "lego", "gpf"]:
     r = json.load(open(p)); st = r["stage_ms"]
     c = cpu_s(os.path.join(out, f"kitti_{g}.time"))
     ms = lambda k: f"{st[k]['mean']:.1f}" if k in st else "-"
-    L.append(f"| {g} | {r['frames']} | {r['complete']} | {r['hz']:.1f} | {r['frames']/c:.1f} | {ms('read')} | {ms('projection')} | {ms('ground')} | {ms('segmentation')} | {ms('features')} | {ms('odometry')} | {ms('mapping')} | {r['degenerate_frames']} | {r['skipped_frames']} | {r['path_length_m']:.2f} | {rss_mb(os.path.join(out, f'kitti_{g}.time')):.0f} |")
+    L.append(f"| {g} | {r['frames']} | {r['complete']} | {r['hz']:.1f} | {r['frames']/c:.1f} | {ms('read')} | {ms('projection')} | {ms('ground')} | {ms('segmentation')} | {ms('features')} | {ms('odometry')} | {ms('mapping')} | {r['degenerate_frames']} | {r['skipped_frames']} | {r['path_length_m']:.2f} | {rss_mb(os.path.join(out, f'kitti_{g}.time')):.0f} | {drift(os.path.join(out, f'kitti_{g}'))} |")
 L.append("\nStage columns are mean wall milliseconds per frame from run.json.\n")
 if sim_ok:
     r = json.load(open(os.path.join(out, "sim_run", "run.json")))
     c = cpu_s(os.path.join(out, "sim_run.time"))
-    L.append("## Simulated VLP-16 (campus_slopes scenario)\n")
-    L.append(f"- {r['frames']} frames, wall {r['hz']:.1f} Hz, CPU {r['frames']/c:.1f} Hz, peak RSS {rss_mb(os.path.join(out, 'sim_run.time')):.0f} MB\n")
-L.append("## Google Benchmark binaries (tests/bench)\n")
+    st = r["stage_ms"]
+    L.append("### Simulated VLP-16: offroad_atv, first 1000 frames, --ground refined\n")
+    L.append(f"- {r['frames']} frames, wall {r['hz']:.1f} Hz, CPU {r['frames']/c:.1f} Hz, peak RSS {rss_mb(os.path.join(out, 'sim_run.time')):.0f} MB (target < 1024 MB), drift {drift(os.path.join(out, 'sim_run'))} against the simulator's poses")
+    L.append("- mean ms per frame: " + ", ".join(f"{k} {v['mean']:.1f}" for k, v in sorted(st.items())) + "\n")
+L.append("### Google Benchmark binaries (tests/bench)\n")
 for f in sorted(os.listdir(out)):
     if f.startswith("bench_") and f.endswith(".txt"):
-        L.append(f"### {f[:-4]}\n\n```\n{open(os.path.join(out, f)).read().strip()}\n```\n")
-open(doc, "w").write("\n".join(L) + "\n")
+        L.append(f"#### {f[:-4]}\n\n```\n{open(os.path.join(out, f)).read().strip()}\n```\n")
+L.append("<!-- bench.sh:end -->")
+block = "\n".join(L) + "\n"
+text = open(doc).read() if os.path.exists(doc) else "# Performance\n\n"
+b, e = text.find("<!-- bench.sh:begin -->"), text.find("<!-- bench.sh:end -->")
+if b >= 0 and e > b:
+    text = text[:b] + block + text[e + len("<!-- bench.sh:end -->\n"):]
+else:
+    text = text.rstrip("\n") + "\n\n" + block
+open(doc, "w").write(text)
 print(f"wrote {doc}")
 PY
