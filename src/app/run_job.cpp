@@ -250,12 +250,13 @@ RunSummary run_slam(const Config& base_config, const RunRequest& request) {
   StopOnSignal stop;
   ProgressBar progress(request.quiet ? nullptr : &std::cerr, end - first);
   const auto run_start = Clock::now();
+  FrontEndResult fe;  // reused: its buffers are sized by the first scan, not reallocated
   try {
     for (std::size_t i = first; i < end && !stop.requested(); ++i) {
       auto t = Clock::now();
       const Scan scan = source.read(i);
       state.stages["read"].add(ms_since(t));
-      const FrontEndResult fe = front_end.process(scan);
+      front_end.process(scan, fe);
       state.stages["projection"].add(fe.timings.projection_ms);
       state.stages["ground"].add(fe.timings.ground_ms);
       state.stages["segmentation"].add(fe.timings.segmentation_ms);
