@@ -15,11 +15,11 @@ namespace fs = std::filesystem;
 const std::string kDrive = std::string(LIDAR_SLAM_DATA_DIR) + "/kitti_2011_09_26_drive_0005";
 const std::string kConfig = std::string(LIDAR_SLAM_SOURCE_DIR) + "/configs/hdl64e_kitti.yaml";
 
-// Regression baseline, --ground refined: end-point drift measured 0.778 % of the 71.3 m path
-// (0.555 m; the reference itself is only good to about 0.5 m, see the drive's SOURCE.md).
-// The gate leaves margin for platform floating-point differences.
-constexpr double kDriftBaselinePercent = 0.778;
-constexpr double kDriftGatePercent = 0.9;
+// --ground refined: end-point drift measured 0.577 % of the 71.3 m path (0.412 m; the
+// reference itself is only good to about 0.5 m, see the drive's SOURCE.md). The gate is the
+// issue's target, 0.6 %: the run is deterministic, so only a real change moves it.
+constexpr double kDriftBaselinePercent = 0.577;
+constexpr double kDriftGatePercent = 0.6;
 
 class KittiRun : public ::testing::Test {
  protected:
@@ -66,7 +66,7 @@ TEST_F(KittiRun, PathLengthWithinThreePercentOfTheOxtsPath) {
   EXPECT_NEAR(summary_.path_length_m, reference_.path_length, 0.03 * reference_.path_length);
 }
 
-TEST_F(KittiRun, EndPointDriftBelowTheRegressionBaseline) {
+TEST_F(KittiRun, EndPointDriftBelowTheTargetOfPointSixPercent) {
   const double error = testing::end_point_error(reference_, summary_.trajectory);
   const double percent = 100.0 * error / reference_.path_length;
   RecordProperty("drift_percent", std::to_string(percent));
