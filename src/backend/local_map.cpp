@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "lidar_slam/backend/correspondences.h"
 #include "lidar_slam/backend/voxel_filter.h"
@@ -41,24 +42,20 @@ void LocalMap::add_keyframe(const Eigen::Isometry3d& pose,
       {pose, to_world(pose, edges), to_world(pose, surfaces), to_world(pose, ground), false});
 }
 
-void LocalMap::enter(std::size_t k) {
+void LocalMap::set_in_map(std::size_t k, bool in) {
   Keyframe& f = keyframes_[k];
   const int id = static_cast<int>(k);
-  edges_.insert(f.edges, id);
-  surfaces_.insert(f.surfaces, id);
-  ground_.insert(f.ground, id);
-  f.in_map = true;
-  ++in_map_;
-}
-
-void LocalMap::leave(std::size_t k) {
-  Keyframe& f = keyframes_[k];
-  const int id = static_cast<int>(k);
-  edges_.remove(f.edges, id);
-  surfaces_.remove(f.surfaces, id);
-  ground_.remove(f.ground, id);
-  f.in_map = false;
-  --in_map_;
+  const std::pair<const std::vector<Eigen::Vector3f>*, VoxelNeighbours*> clouds[] = {
+      {&f.edges, &edges_}, {&f.surfaces, &surfaces_}, {&f.ground, &ground_}};
+  for (const auto& [points, map] : clouds) {
+    if (in) {
+      map->insert(*points, id);
+    } else {
+      map->remove(*points, id);
+    }
+  }
+  f.in_map = in;
+  in_map_ = in ? in_map_ + 1 : in_map_ - 1;
 }
 
 void LocalMap::update(const Eigen::Vector3d& position) {
@@ -80,10 +77,10 @@ void LocalMap::update(const Eigen::Vector3d& position) {
   // Leaving first, oldest first, then entering oldest first: a voxel ends up with the
   // newest wanted keyframe's point, whatever the history.
   for (std::size_t k = 0; k < keyframes_.size(); ++k) {
-    if (keyframes_[k].in_map && !wanted[k]) leave(k);
+    if (keyframes_[k].in_map && !wanted[k]) set_in_map(k, false);
   }
   for (std::size_t k = 0; k < keyframes_.size(); ++k) {
-    if (!keyframes_[k].in_map && wanted[k]) enter(k);
+    if (!keyframes_[k].in_map && wanted[k]) set_in_map(k, true);
   }
 }
 

@@ -47,8 +47,8 @@ class LocalMap {
   std::vector<Eigen::Vector3f> whole_map(double leaf) const;
 
  private:
-  void enter(std::size_t k);
-  void leave(std::size_t k);
+  /// Puts keyframe k's points into the map or takes them out.
+  void set_in_map(std::size_t k, bool in);
 
   MappingOptions options_;
   std::vector<Keyframe> keyframes_;
