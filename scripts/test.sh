@@ -4,7 +4,8 @@
 #   2. builds Release with warnings on,
 #   3. runs every GoogleTest through CTest (unit, real-data integration, CLI),
 #   4. runs the drift-regression gate on the simulator and the real KITTI drive,
-#   5. runs the parser and core unit tests again under AddressSanitizer + UBSan.
+#   5. runs the tests again under AddressSanitizer + UBSan (binary included), except the
+#      slow full-drive runs.
 # Usage: bash scripts/test.sh [BUILD_DIR]      (default: build)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -24,17 +25,25 @@ if [[ -f tests/regression/run_gate.sh ]]; then
   bash tests/regression/run_gate.sh "$build"
 fi
 if [[ "${LIDAR_SLAM_SKIP_SANITIZERS:-0}" != 1 ]]; then
-  stage "sanitizer build (ASan + UBSan) of the unit tests"
+  stage "sanitizer build (ASan + UBSan) of every test and of the lidar_slam binary"
   asan="$build-asan"
   cmake -S "$root" -B "$asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIDAR_SLAM_SANITIZE=ON \
     -DLIDAR_SLAM_BENCHMARKS=OFF -DLIDAR_SLAM_DATA_DIR="$build/data" > /dev/null
-  targets=()
-  for t in test_common test_config test_io test_eval test_frontend test_sim; do
-    [[ -n $(ls tests/${t#test_}/*.cpp 2>/dev/null) ]] && targets+=(--target "$t")
+  # The CLI, app and integration tests run the lidar_slam of this build tree as a child
+  # (LIDAR_SLAM_BINARY), so the binary is sanitized too and inherits the options below.
+  layers=(common config io frontend backend eval report sim app integration)
+  targets=(--target lidar_slam)
+  for layer in "${layers[@]}"; do
+    [[ -n $(ls tests/$layer/*.cpp 2> /dev/null) ]] && targets+=(--target "test_$layer")
   done
   cmake --build "$asan" -j"$(nproc)" "${targets[@]}"
+  stage "unit, CLI and integration tests under ASan + UBSan"
+  # Left to the Release stage above (they check accuracy over long drives, and exercise no
+  # code the short runs miss): SLAM over the whole 154-frame KITTI drive (KittiRun) and over
+  # the long simulated drives of tests/app/test_simulated_drift.cpp, 1-2 min each under ASan.
+  slow='^(KittiRun\.|SimulatedDrift\.|EveryMethod/CorridorDegeneracy\.)'
+  labels=$(IFS='|' && echo "${layers[*]}")
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir "$asan" --output-on-failure -j2 --timeout 1200 \
-    -L '^(common|config|io|eval|frontend|sim)$' -E '^CliSimulate\.'  # CLI tests need the binary
+    ctest --test-dir "$asan" --output-on-failure -j2 --timeout 1200 -L "^($labels)\$" -E "$slow"
 fi
 stage "all tests passed"

@@ -41,11 +41,9 @@ fs::path scratch(const std::string& name) {
   return dir;
 }
 
-/// The street input, shared by the tests of this file (written once per process).
-const fs::path& street() {
-  static const fs::path input = hostile::street_sequence(scratch("input") / "street");
-  return input;
-}
+/// A folder for one test holding its own street input: CTest runs the tests of this file
+/// as parallel processes, so nothing may be shared between them.
+fs::path street_in(const fs::path& dir) { return hostile::street_sequence(dir / "street"); }
 
 struct Outcome {
   int code = -1;
@@ -96,9 +94,8 @@ void expect_whole(const std::string& name, const fs::path& file, const fs::path&
 /// Runs `args` once without a limit, then once with each limit of limits_failing_each_file,
 /// into the same folder name (files that name the folder, e.g. report.md, then compare byte
 /// for byte), and checks what every failed run leaves. `entry` is the folder's entry point.
-void expect_no_half_written_results(const std::string& test, const std::vector<std::string>& args,
+void expect_no_half_written_results(const fs::path& dir, const std::vector<std::string>& args,
                                     const std::string& entry) {
-  const fs::path dir = scratch(test);
   const fs::path out = dir / "out";
   const Outcome ok = run_cli(args, out, 0);
   ASSERT_EQ(ok.code, 0) << ok.err;
@@ -134,29 +131,35 @@ void expect_no_half_written_results(const std::string& test, const std::vector<s
 }
 
 TEST(FullDisk, RunLeavesOnlyWholeFilesAndRunJsonSaysIncomplete) {
+  const fs::path dir = scratch("run");
+  const fs::path input = street_in(dir);
   expect_no_half_written_results(
-      "run", {"run", "--config", kConfig, "--input", street().string(), "--quiet", "--save-map"},
+      dir, {"run", "--config", kConfig, "--input", input.string(), "--quiet", "--save-map"},
       "run.json");
 }
 
 TEST(FullDisk, CompareLeavesOnlyWholeFilesAndNoReport) {
+  const fs::path dir = scratch("compare");
+  const fs::path input = street_in(dir);
   expect_no_half_written_results(
-      "compare",
-      {"compare", "--config", kConfig, "--input", street().string(), "--gt-poses",
-       (street() / "poses.tum").string(), "--methods", "lego", "--quiet"},
+      dir,
+      {"compare", "--config", kConfig, "--input", input.string(), "--gt-poses",
+       (input / "poses.tum").string(), "--methods", "lego", "--quiet"},
       "report.md");
 }
 
 TEST(FullDisk, EvalLeavesOnlyWholeFilesAndNoReport) {
-  const std::string poses = (street() / "poses.tum").string();
+  const fs::path dir = scratch("eval");
+  const std::string poses = (street_in(dir) / "poses.tum").string();
   expect_no_half_written_results(
-      "eval", {"eval", "--config", kConfig, "--trajectory", poses, "--gt-poses", poses},
-      "report.md");
+      dir, {"eval", "--config", kConfig, "--trajectory", poses, "--gt-poses", poses}, "report.md");
 }
 
 TEST(FullDisk, GroundLeavesOnlyWholeFilesAndNoTable) {
-  expect_no_half_written_results("ground",
-                                 {"ground", "--config", kConfig, "--input", street().string(),
+  const fs::path dir = scratch("ground");
+  const fs::path input = street_in(dir);
+  expect_no_half_written_results(dir,
+                                 {"ground", "--config", kConfig, "--input", input.string(),
                                   "--methods", "lego,refined,gpf", "--quiet"},
                                  "table.md");
 }
@@ -164,9 +167,10 @@ TEST(FullDisk, GroundLeavesOnlyWholeFilesAndNoTable) {
 // --force into a finished folder, then the disk fills: the earlier run's files must not pass
 // for this run's results.
 TEST(FullDisk, ForcedRerunThatFailsLeavesNoEarlierResultLookingCurrent) {
-  const fs::path out = scratch("force") / "out";
+  const fs::path dir = scratch("force");
+  const fs::path out = dir / "out";
   const std::vector<std::string> args = {
-      "run", "--config", kConfig, "--input", street().string(), "--quiet", "--force"};
+      "run", "--config", kConfig, "--input", street_in(dir).string(), "--quiet", "--force"};
   ASSERT_EQ(run_cli(args, out, 0).code, 0);
   ASSERT_TRUE(is_complete_run_json(out / "run.json"));
   const auto trajectory_size = fs::file_size(out / "trajectory.tum");
