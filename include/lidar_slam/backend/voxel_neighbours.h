@@ -8,8 +8,8 @@
 // once and removed once (bench_local_map compares the two).
 //
 // Points are thinned to one per `leaf` voxel, the newest keyframe's point winning. They are
-// bucketed in cubic cells of half the search radius; a query scans the cells overlapping the
-// cube around its ball, so the search is exact. Ties are broken by insertion order, so results
+// bucketed in cubic cells of twice the search radius; a query scans the cells overlapping the
+// cube around its ball (at most 8), so the search is exact. Ties are broken by insertion order, so results
 // are deterministic.
 #include <Eigen/Core>
 #include <cstdint>
@@ -52,7 +52,7 @@ class VoxelNeighbours {
   void erase_from_cell(std::uint64_t cell, std::uint64_t leaf);
 
   double leaf_ = 0.0, radius_ = 1.0;
-  double inv_leaf_ = 0.0, inv_cell_ = 2.0;  ///< cells are half the radius
+  double inv_leaf_ = 0.0, inv_cell_ = 0.5;  ///< cells are twice the radius
   std::unordered_map<std::uint64_t, std::vector<Entry>> cells_;
   std::unordered_map<std::uint64_t, Owner> leaves_;  ///< thinning voxel -> who holds it
   std::uint64_t next_order_ = 0;
