@@ -31,16 +31,19 @@ SlamPipeline::SlamPipeline(const Config& config)
 
 FrameEstimate SlamPipeline::process(const Features& input) {
   FrameEstimate estimate;
-  const Features* features = &input;
-  Features deskewed;
-  if (config_.odometry.deskew && frames_ > 0) {
-    deskewed = input;
-    deskew(deskewed, last_motion_, true);
-    features = &deskewed;
-  }
-
   auto start = std::chrono::steady_clock::now();
-  estimate.odometry = odometry_.register_scan(*features, last_motion_);
+  // De-skew takes the velocity of the last mapped poses: scan-to-scan odometry alone is too
+  // noisy for it (frame-to-frame errors of 20 % on VLP-16), and a sweep corrected with the
+  // wrong velocity is deformed differently every frame, which hurts more than the steady
+  // smear of not correcting at all.
+  const bool deskewing = config_.odometry.deskew && frames_ > 0;
+  Features corrected;
+  if (deskewing) {
+    corrected = input;
+    deskew(corrected, velocity_);
+  }
+  const Features& matched = deskewing ? corrected : input;
+  estimate.odometry = odometry_.estimate(matched, last_motion_);
   estimate.odometry_ms = ms_since(start);
   last_motion_ = estimate.odometry.motion;
   odom_pose_ = odom_pose_ * last_motion_;
@@ -50,32 +53,24 @@ FrameEstimate SlamPipeline::process(const Features& input) {
   // Between map updates the odometry carries the latest map correction forward.
   estimate.pose = correction_ * odom_pose_;
   start = std::chrono::steady_clock::now();
-  if (config_.mapping.enabled) {
-    const MappingOptions& m = config_.mapping;
-    const MapQuery full = split_for_map(*features);
-
-    if (map_.keyframe_count() > 0 && frames_ % static_cast<std::size_t>(m.every_n_frames) == 0) {
-      map_.update(estimate.pose.translation());
-      const MapQuery query{voxel_filter(full.edges, m.scan_corner_leaf),
-                           voxel_filter(full.surfaces, m.scan_surf_leaf),
-                           voxel_filter(full.ground, m.scan_surf_leaf)};
-      estimate.mapping = refine_against_map(estimate.pose, query, map_, m);
-      estimate.mapped = true;
-      if (estimate.mapping.updated) {
-        estimate.pose = estimate.mapping.pose;
-        correction_ = estimate.pose * odom_pose_.inverse();
-      } else {
-        estimate.skipped = true;
-      }
-      estimate.degenerate = estimate.degenerate || estimate.mapping.weak_directions > 0;
+  const MappingOptions& m = config_.mapping;
+  if (m.enabled && map_.keyframe_count() > 0 &&
+      frames_ % static_cast<std::size_t>(m.every_n_frames) == 0) {
+    map_.update(estimate.pose.translation());
+    const MapQuery full = split_for_map(matched);
+    const MapQuery query{voxel_filter(full.edges, m.scan_corner_leaf),
+                         voxel_filter(full.surfaces, m.scan_surf_leaf),
+                         voxel_filter(full.ground, m.scan_surf_leaf)};
+    estimate.mapping = refine_against_map(estimate.pose, query, map_, m);
+    estimate.mapped = true;
+    if (estimate.mapping.updated) {
+      estimate.pose = estimate.mapping.pose;
+      correction_ = estimate.pose * odom_pose_.inverse();
+    } else {
+      estimate.skipped = true;
     }
-    if (map_.wants_keyframe(estimate.pose)) {
-      map_.add_keyframe(estimate.pose, voxel_filter(full.edges, m.corner_leaf),
-                        voxel_filter(full.surfaces, m.surf_leaf),
-                        voxel_filter(full.ground, m.surf_leaf));
-    }
+    estimate.degenerate = estimate.degenerate || estimate.mapping.weak_directions > 0;
   }
-  estimate.mapping_ms = ms_since(start);
 
   if (!is_finite(estimate.pose)) {  // never expected; a NaN must not reach the trajectory
     estimate.pose = last_pose_;
@@ -84,6 +79,29 @@ FrameEstimate SlamPipeline::process(const Features& input) {
     odom_pose_ = last_pose_;
     last_motion_ = Eigen::Isometry3d::Identity();
   }
+
+  // What is kept (the next scan's reference, the map's keyframe) is corrected with this
+  // frame's own final motion, not the prior: keeping the prior's correction feeds each
+  // frame's velocity error into the next one with the opposite sign, and the estimates
+  // oscillate.
+  const Eigen::Isometry3d motion = last_pose_.inverse() * estimate.pose;
+  if (deskewing) {
+    corrected = input;
+    deskew(corrected, motion);
+  }
+  const Features& kept = deskewing ? corrected : input;
+  if (m.enabled && map_.wants_keyframe(estimate.pose)) {
+    const MapQuery full = split_for_map(kept);
+    map_.add_keyframe(estimate.pose, voxel_filter(full.edges, m.corner_leaf),
+                      voxel_filter(full.surfaces, m.surf_leaf),
+                      voxel_filter(full.ground, m.surf_leaf));
+  }
+  estimate.mapping_ms = ms_since(start);
+  start = std::chrono::steady_clock::now();
+  odometry_.keep_as_reference(kept);
+  estimate.odometry_ms += ms_since(start);
+
+  velocity_ = motion;
   last_pose_ = estimate.pose;
   ++frames_;
   return estimate;

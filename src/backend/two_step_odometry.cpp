@@ -76,6 +76,13 @@ StepOutcome run_step(const Pose6& start, const std::vector<int>& free,
 
 OdometryResult TwoStepOdometry::register_scan(const Features& features,
                                               const Eigen::Isometry3d& prior) {
+  OdometryResult result = estimate(features, prior);
+  keep_as_reference(features);
+  return result;
+}
+
+OdometryResult TwoStepOdometry::estimate(const Features& features,
+                                         const Eigen::Isometry3d& prior) const {
   OdometryResult result;
   if (has_last_) {
     const ScanMatchOptions match{options_.nearest_sq_dist, 2, 10};
@@ -104,6 +111,10 @@ OdometryResult TwoStepOdometry::register_scan(const Features& features,
       result.motion = to_isometry(start);
     }
   }
+  return result;
+}
+
+void TwoStepOdometry::keep_as_reference(const Features& features) {
   // The k-d trees of this scan are built once and serve as the next scan's targets.
   last_edges_ = FeatureIndex(features.less_sharp);
   // Step 1 matches ground flats only, so only ground points can be their planes.
@@ -113,7 +124,6 @@ OdometryResult TwoStepOdometry::register_scan(const Features& features,
   }
   last_surfaces_ = FeatureIndex(ground);
   has_last_ = true;
-  return result;
 }
 
 }  // namespace lidar_slam

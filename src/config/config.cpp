@@ -46,6 +46,11 @@ class YamlWriter {
     pad() << key << ": " << render(value) << "  # " << doc << "\n";
   }
 
+  void choice(const char* key, const std::string& value, const char* doc,
+              const std::vector<std::string>& /*names*/) {
+    field(key, value, doc);
+  }
+
   template <class S>
   void section(const char* key, S& sub, const char* doc) {
     pad() << key << ":  # " << doc << "\n";

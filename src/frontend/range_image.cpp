@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "lidar_slam/frontend/elevation_table.h"
+#include "lidar_slam/frontend/sweep_time.h"
 
 namespace lidar_slam {
 
@@ -102,6 +103,8 @@ void project_scan(const Scan& scan, const SensorOptions& sensor, RangeImage& ima
   if (!scan.has_ring && scan_order_rows.empty()) elevation_rows.emplace(image.row_elevation_deg);
   const auto min_range = static_cast<float>(sensor.min_range);
   const auto max_range = static_cast<float>(sensor.max_range);
+  const SweepGeometry sweep = SweepGeometry::from(sensor);
+  const auto scan_period = static_cast<float>(sensor.scan_period);
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Point& p = points[i];
     const float horizontal_sq = p.x * p.x + p.y * p.y;
@@ -120,7 +123,7 @@ void project_scan(const Scan& scan, const SensorOptions& sensor, RangeImage& ima
         static_cast<std::size_t>(image.index(row, column_from_yaw(yaw[i], image.cols)));
     image.range[cell] = range;
     image.point[cell] = mount * Eigen::Vector3f(p.x, p.y, p.z);
-    image.time[cell] = p.time;
+    image.time[cell] = scan.has_time ? p.time : scan_period * sweep_fraction(yaw[i], sweep);
     image.source_index[cell] = static_cast<std::int32_t>(i);
   }
 }

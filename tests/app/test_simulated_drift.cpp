@@ -38,20 +38,69 @@ fs::path simulate(const std::string& scenario, int frames) {
   return out;
 }
 
-/// Runs `method` on the sequence; returns the folder holding trajectory.tum and run.json.
-fs::path run(const fs::path& sequence, const std::string& method) {
-  const fs::path out = work_dir() / (sequence.filename().string() + "_" + method);
+/// The scenario with every firing of a sweep seen from the pose at its own time, as a moving
+/// spinning LiDAR sees it (the simulator's `sensor.motion_distortion`).
+fs::path simulate_distorted(const std::string& scenario, int frames) {
+  const fs::path out = work_dir() / (scenario + "_distorted_" + std::to_string(frames));
+  if (fs::exists(out / "poses.tum")) return out;
+  std::ifstream in(std::string(LIDAR_SLAM_SOURCE_DIR) + "/data_samples/scenarios/" + scenario +
+                   ".yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = text.find("\nsensor:\n");
+  EXPECT_NE(at, std::string::npos);
+  text.insert(at + 9, "  motion_distortion: true\n");
+  fs::create_directories(work_dir());
+  const fs::path yaml = work_dir() / (scenario + "_distorted.yaml");
+  std::ofstream(yaml) << text;
   fs::remove_all(out);
-  EXPECT_EQ(shell(std::string(LIDAR_SLAM_BINARY) + " run --quiet --config " +
-                  (sequence / "config.yaml").string() + " --input " + sequence.string() +
-                  " --ground " + method + " --out " + out.string()),
+  EXPECT_EQ(shell(std::string(LIDAR_SLAM_BINARY) + " simulate --scenario " + yaml.string() +
+                  " --frames " + std::to_string(frames) + " --out " + out.string()),
             0);
+  return out;
+}
+
+/// Runs `method` on the sequence with `config` (default: the simulator's own); returns the
+/// folder holding trajectory.tum and run.json.
+fs::path run(const fs::path& sequence, const std::string& method, const fs::path& config = {},
+             const std::string& tag = "") {
+  const fs::path out = work_dir() / (sequence.filename().string() + "_" + method + tag);
+  fs::remove_all(out);
+  const fs::path cfg = config.empty() ? sequence / "config.yaml" : config;
+  EXPECT_EQ(
+      shell(std::string(LIDAR_SLAM_BINARY) + " run --quiet --config " + cfg.string() + " --input " +
+            sequence.string() + " --ground " + method + " --out " + out.string()),
+      0);
+  return out;
+}
+
+/// The sequence's config with de-skew switched off.
+fs::path config_without_deskew(const fs::path& sequence) {
+  std::ifstream in(sequence / "config.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = text.find("deskew: true");
+  EXPECT_NE(at, std::string::npos) << "the simulator turns de-skew on for distorted sweeps";
+  if (at != std::string::npos) text.replace(at, 12, "deskew: false");
+  const fs::path out = work_dir() / (sequence.filename().string() + "_no_deskew.yaml");
+  std::ofstream(out) << text;
   return out;
 }
 
 nlohmann::json read_json(const fs::path& p) {
   std::ifstream in(p);
   return nlohmann::json::parse(in);
+}
+
+nlohmann::json evaluate(const fs::path& sequence, const fs::path& run_dir) {
+  const fs::path eval = run_dir / "eval";
+  EXPECT_EQ(shell(std::string(LIDAR_SLAM_BINARY) + " eval --trajectory " +
+                  (run_dir / "trajectory.tum").string() + " --gt-poses " +
+                  (sequence / "poses.tum").string() + " --out " + eval.string()),
+            0);
+  const nlohmann::json r = read_json(eval / "result.json");
+  std::printf("%s %s: drift %.3f %% of %.1f m, ATE %.3f m\n", sequence.filename().c_str(),
+              run_dir.filename().c_str(), r["drift_pct"].get<double>(),
+              r["distance_m"].get<double>(), r["ate_rmse_m"].get<double>());
+  return r;
 }
 
 /// Final drift (% of distance) of a run against the simulator's poses.
@@ -100,6 +149,29 @@ TEST(SimulatedDrift, RefinedStaysUnderOnePercentOnCampusSlopes) {
 TEST(SimulatedDrift, RefinedStaysUnderOnePercentOnOffroadAtv) {
   const fs::path seq = simulate("offroad_atv", 200);
   EXPECT_LT(drift_pct(seq, run(seq, "refined")), 1.0);
+}
+
+// Motion-distorted sweeps (each firing from the pose at its own time). De-skew must help, and
+// must never make the estimate diverge: correcting with the prior's velocity and keeping that
+// correction made the velocity error flip sign every frame (offroad_atv drifted 74 %).
+// Measured 2026-12-13, refined, 200 frames: demo ATE 0.032 m with de-skew, 0.068 m without;
+// offroad_atv 1.57 % with, 1.67 % without.
+TEST(SimulatedDrift, DeskewCorrectsMotionDistortedSweeps) {
+  const fs::path seq = simulate_distorted("demo", 200);
+  const nlohmann::json with = evaluate(seq, run(seq, "refined"));
+  const nlohmann::json without =
+      evaluate(seq, run(seq, "refined", config_without_deskew(seq), "_no_deskew"));
+  EXPECT_LT(with["ate_rmse_m"].get<double>(), 0.75 * without["ate_rmse_m"].get<double>());
+  EXPECT_LT(with["drift_pct"].get<double>(), 0.5);
+}
+
+TEST(SimulatedDrift, DeskewNeverDivergesOnTheOffroadTrail) {
+  const fs::path seq = simulate_distorted("offroad_atv", 200);
+  const nlohmann::json with = evaluate(seq, run(seq, "refined"));
+  const nlohmann::json without =
+      evaluate(seq, run(seq, "refined", config_without_deskew(seq), "_no_deskew"));
+  EXPECT_LT(with["drift_pct"].get<double>(), 1.2 * without["drift_pct"].get<double>());
+  EXPECT_LT(with["drift_pct"].get<double>(), 2.5);
 }
 
 // The corridor's first 400 frames (40 m between bare walls) leave the motion along its axis

@@ -38,7 +38,7 @@ TEST(Deskew, PointsSeenDuringTheSweepMoveBackToWhereTheSweepStartSawThem) {
     cloud.push_back(f);
     world.push_back(w);
   }
-  deskew(cloud, m, false);
+  deskew(cloud, m);
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     EXPECT_LT((cloud[i].p.cast<double>() - world[i]).norm(), 1e-4) << "point " << i;
   }
@@ -48,23 +48,11 @@ TEST(Deskew, NoMotionOrTimeZeroLeavesPointsAlone) {
   FeatureCloud cloud(1);
   cloud[0].p = {3.F, -2.F, 1.F};
   cloud[0].time = 0.7F;
-  deskew(cloud, Eigen::Isometry3d::Identity(), false);
+  deskew(cloud, Eigen::Isometry3d::Identity());
   EXPECT_TRUE(cloud[0].p.isApprox(Eigen::Vector3f(3.F, -2.F, 1.F)));
   cloud[0].time = 0.F;
-  deskew(cloud, motion(5.0, {1.0, 0.0, 0.0}), false);  // time 0: seen from the start pose
+  deskew(cloud, motion(5.0, {1.0, 0.0, 0.0}));  // time 0: seen from the start pose
   EXPECT_TRUE(cloud[0].p.isApprox(Eigen::Vector3f(3.F, -2.F, 1.F)));
-}
-
-TEST(Deskew, AzimuthFractionStartsBehindAndTurnsCounterClockwise) {
-  EXPECT_NEAR(azimuth_fraction({-1.F, -1e-6F, 0.F}), 0.0, 1e-3);  // just past behind
-  EXPECT_NEAR(azimuth_fraction({0.F, -1.F, 0.F}), 0.25, 1e-6);    // right
-  EXPECT_NEAR(azimuth_fraction({1.F, 0.F, 0.F}), 0.5, 1e-6);      // forward
-  EXPECT_NEAR(azimuth_fraction({0.F, 1.F, 0.F}), 0.75, 1e-6);     // left
-  // A point without time takes its fraction from its azimuth.
-  FeatureCloud cloud(1);
-  cloud[0].p = {5.F, 0.F, 0.F};
-  deskew(cloud, motion(0.0, {0.4, 0.0, 0.0}), true);
-  EXPECT_NEAR(cloud[0].p.x(), 5.2, 1e-5);
 }
 
 }  // namespace

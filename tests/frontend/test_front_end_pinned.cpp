@@ -101,9 +101,9 @@ TEST(FrontEndPinned, Vlp16Room) {
   const Scan scan = test::simulate(config.sensor, test::room_scene()).scan;
   const Scan empty_floor = test::simulate(config.sensor, test::Scene{}).scan;
   check(config, scan, empty_floor,
-        {{"lego", "75/89/140/3701/13", 0x976c04221e8ab25aULL},
-         {"refined", "74/90/126/3724/13", 0x41629ba467c02e61ULL},
-         {"gpf", "66/78/148/3694/13", 0xc7aa47761a005b1cULL}},
+        {{"lego", "75/89/140/3701/13", 0xeb8219014357544eULL},
+         {"refined", "74/90/126/3724/13", 0xbaad9a0d76d214d1ULL},
+         {"gpf", "66/78/148/3694/13", 0xcd66c1687e25c99dULL}},
         "vlp16 room");
 }
 
@@ -116,14 +116,14 @@ TEST(FrontEndPinned, KittiScans) {
   const Scan first = read_pcd((dir / "0000000000.pcd").string());
   const Scan later = read_pcd((dir / "0000000100.pcd").string());
   check(config, first, later,
-        {{"lego", "446/1591/811/20604/1833", 0x04740709102bf143ULL},
-         {"refined", "466/1757/788/19977/1781", 0x55f494ca38c29791ULL},
-         {"gpf", "451/1702/819/20251/1786", 0x04ce044dd9075886ULL}},
+        {{"lego", "446/1591/811/20604/1833", 0x895d108fb882944eULL},
+         {"refined", "466/1757/788/19977/1781", 0x9d42b9d751301ad8ULL},
+         {"gpf", "451/1702/819/20251/1786", 0xef9c5426f9c6cd4bULL}},
         "kitti 0");
   check(config, later, first,
-        {{"lego", "517/1799/719/18869/1954", 0xe7a1adb334167ec5ULL},
-         {"refined", "538/2053/666/17882/1896", 0x6e4a927fd9048553ULL},
-         {"gpf", "492/1905/749/18253/1922", 0x0084f3b430eb7addULL}},
+        {{"lego", "517/1799/719/18869/1954", 0xbbaabb4403215abcULL},
+         {"refined", "538/2053/666/17882/1896", 0xf9e578173df7eedfULL},
+         {"gpf", "492/1905/749/18253/1922", 0x62c8d1d5732d9883ULL}},
         "kitti 100");
 }
 

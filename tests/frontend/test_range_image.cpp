@@ -7,6 +7,7 @@
 #include "frontend/synthetic_scene.h"
 #include "lidar_slam/frontend/elevation_table.h"
 #include "lidar_slam/frontend/range_image.h"
+#include "lidar_slam/frontend/sweep_time.h"
 
 namespace lidar_slam {
 namespace {
@@ -185,6 +186,7 @@ TEST(ProjectScan, RingRowsAzimuthColumnsRangeLimitsAndMount) {
   sensor.mount.yaw_deg = 90.0;
   Scan scan;
   scan.has_ring = true;
+  scan.has_time = true;
   scan.points = {{10.F, 0.F, 0.F, 0.F, 0.05F, 3},  // forward, ring 3
                  {0.5F, 0.F, 0.F, 0.F, 0.F, 3},    // too close
                  {0.F, 60.F, 0.F, 0.F, 0.F, 4},    // too far
@@ -208,6 +210,48 @@ TEST(ProjectScan, RingRowsAzimuthColumnsRangeLimitsAndMount) {
   EXPECT_NEAR(p.y(), 10.F, 1e-5F);
   EXPECT_NEAR(p.z(), 2.F, 1e-5F);
   EXPECT_TRUE(image.valid(image.index(7, 1350)));
+}
+
+TEST(SweepFraction, ClockwiseFromBehindByDefault) {
+  const SweepGeometry sweep = SweepGeometry::from(SensorOptions{});  // Velodyne, start behind
+  const float pi = static_cast<float>(M_PI);
+  EXPECT_NEAR(sweep_fraction(pi - 1e-4F, sweep), 0.0, 1e-4);   // just after the start
+  EXPECT_NEAR(sweep_fraction(0.5F * pi, sweep), 0.25, 1e-6);   // left
+  EXPECT_NEAR(sweep_fraction(0.F, sweep), 0.5, 1e-6);          // forward
+  EXPECT_NEAR(sweep_fraction(-0.5F * pi, sweep), 0.75, 1e-6);  // right
+  EXPECT_NEAR(sweep_fraction(-pi + 1e-4F, sweep), 1.0, 1e-4);  // just before the end
+  for (float a = -3.14F; a < 3.14F; a += 0.01F) {
+    const float f = sweep_fraction(a, sweep);
+    ASSERT_GE(f, 0.F);
+    ASSERT_LT(f, 1.F);
+  }
+}
+
+TEST(SweepFraction, CounterClockwiseAndAnyStart) {
+  SensorOptions sensor;
+  sensor.spin = "counter_clockwise";
+  sensor.sweep_start_deg = 90.0;  // starts on the left
+  const SweepGeometry sweep = SweepGeometry::from(sensor);
+  const float pi = static_cast<float>(M_PI);
+  EXPECT_NEAR(sweep_fraction(0.5F * pi, sweep), 0.0, 1e-6);
+  EXPECT_NEAR(sweep_fraction(pi, sweep), 0.25, 1e-6);         // behind
+  EXPECT_NEAR(sweep_fraction(-0.5F * pi, sweep), 0.5, 1e-6);  // right
+  EXPECT_NEAR(sweep_fraction(0.F, sweep), 0.75, 1e-6);        // forward
+}
+
+TEST(ProjectScan, CloudWithoutTimeGetsItFromTheAzimuth) {
+  SensorOptions sensor;  // clockwise from behind, 0.1 s sweeps
+  Scan scan;
+  scan.has_ring = true;
+  scan.points = {{10.F, 0.F, 0.F, 0.F, std::nanf(""), 3},    // forward: half way
+                 {0.F, -10.F, 0.F, 0.F, std::nanf(""), 3}};  // right: three quarters
+  const RangeImage image = project_scan(scan, sensor);
+  EXPECT_NEAR(image.time[static_cast<std::size_t>(image.index(3, 900))], 0.05, 1e-6);
+  EXPECT_NEAR(image.time[static_cast<std::size_t>(image.index(3, 450))], 0.075, 1e-6);
+  // A cloud's own time wins, even a NaN one.
+  scan.has_time = true;
+  const RangeImage timed = project_scan(scan, sensor);
+  EXPECT_TRUE(std::isnan(timed.time[static_cast<std::size_t>(timed.index(3, 900))]));
 }
 
 TEST(ProjectScan, LaterReturnWinsASharedCell) {

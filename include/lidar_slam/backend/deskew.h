@@ -8,13 +8,9 @@
 
 namespace lidar_slam {
 
-/// Fraction of a counter-clockwise sweep that starts and ends behind the sensor (-x), the
-/// fallback when the cloud carries no per-point time.
-float azimuth_fraction(const Eigen::Vector3f& p);
-
-/// `sweep_motion` = T_start_end, the motion during one sweep (the constant-velocity prior).
-/// Points with time == 0 use azimuth_fraction when `time_from_azimuth` is set.
-void deskew(FeatureCloud& cloud, const Eigen::Isometry3d& sweep_motion, bool time_from_azimuth);
-void deskew(Features& features, const Eigen::Isometry3d& sweep_motion, bool time_from_azimuth);
+/// `sweep_motion` = T_start_end, the motion during one sweep; each point's fraction of the
+/// sweep is its `time` (from the cloud, or from its azimuth: frontend/sweep_time.h).
+void deskew(FeatureCloud& cloud, const Eigen::Isometry3d& sweep_motion);
+void deskew(Features& features, const Eigen::Isometry3d& sweep_motion);
 
 }  // namespace lidar_slam

@@ -37,7 +37,8 @@ class SlamPipeline {
   TwoStepOdometry odometry_;
   LocalMap map_;
   std::size_t frames_ = 0;
-  Eigen::Isometry3d last_motion_ = Eigen::Isometry3d::Identity();  ///< constant velocity
+  Eigen::Isometry3d last_motion_ = Eigen::Isometry3d::Identity();  ///< odometry's prior
+  Eigen::Isometry3d velocity_ = Eigen::Isometry3d::Identity();     ///< last pose step, for de-skew
   Eigen::Isometry3d odom_pose_ = Eigen::Isometry3d::Identity();    ///< odometry only
   Eigen::Isometry3d correction_ = Eigen::Isometry3d::Identity();   ///< map * odom^-1
   Eigen::Isometry3d last_pose_ = Eigen::Isometry3d::Identity();

@@ -25,9 +25,17 @@ class TwoStepOdometry {
  public:
   explicit TwoStepOdometry(const OdometryOptions& options) : options_(options) {}
 
-  /// The first call only stores the scan and returns identity. `prior` = T_previous_current
-  /// guess (the constant-velocity one when Identity is not better known).
+  /// estimate() then keep_as_reference(): the first call only stores the scan and returns
+  /// identity. `prior` = T_previous_current guess (the constant-velocity one when Identity is
+  /// not better known).
   OdometryResult register_scan(const Features& features, const Eigen::Isometry3d& prior);
+
+  /// The motion from the reference scan to `features`, without changing the reference;
+  /// identity (and nothing matched) before the first reference.
+  OdometryResult estimate(const Features& features, const Eigen::Isometry3d& prior) const;
+  /// Makes `features` the scan the next one is matched against. De-skew passes the scan
+  /// corrected with its own estimated motion here, not the one matched with the prior.
+  void keep_as_reference(const Features& features);
 
  private:
   OdometryOptions options_;

@@ -9,8 +9,8 @@
 //
 // Points are thinned to one per `leaf` voxel, the newest keyframe's point winning. They are
 // bucketed in cubic cells of twice the search radius; a query scans the cells overlapping the
-// cube around its ball (at most 8), so the search is exact. Ties are broken by insertion order, so results
-// are deterministic.
+// cube around its ball (at most 8), so the search is exact. Ties are broken by insertion order, so
+// results are deterministic.
 #include <Eigen/Core>
 #include <cstdint>
 #include <unordered_map>

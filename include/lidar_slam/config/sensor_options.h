@@ -37,8 +37,8 @@ void visit(V& v, LeverArmOptions& o) {
 /// The spinning LiDAR and how it sits on the vehicle. Defaults: Velodyne VLP-16.
 struct SensorOptions {
   std::string name = "VLP-16";
-  int rows = 16;        ///< beams = range-image rows (0 = lowest beam)
-  int columns = 1800;   ///< azimuth bins = range-image columns
+  int rows = 16;       ///< beams = range-image rows (0 = lowest beam)
+  int columns = 1800;  ///< azimuth bins = range-image columns
   /// Vertical angles, either linear (bottom + resolution) or an explicit table.
   double elevation_bottom_deg = -15.0;    ///< elevation of row 0
   double elevation_resolution_deg = 2.0;  ///< spacing between rows
@@ -48,6 +48,12 @@ struct SensorOptions {
   double min_range = 1.0;    ///< metres; closer returns (the vehicle itself) are dropped
   double max_range = 120.0;  ///< metres; farther returns are dropped
   double scan_period = 0.1;  ///< seconds per sweep, used when no time source is given
+  /// Turning direction seen from above and where a sweep starts (degrees, counter-clockwise
+  /// from +x in the sensor frame). They give each point its time in the sweep when the cloud
+  /// has no per-point time, as LeGO-LOAM does from the azimuth. Velodyne heads turn
+  /// clockwise; 180 starts the sweep behind the sensor, as the simulator does.
+  std::string spin = "clockwise";
+  double sweep_start_deg = 180.0;
   /// Where the LiDAR sits on the vehicle (vehicle frame: x forward, y left, z up, level when
   /// the vehicle is level). A tilted mount goes here so slopes are measured against gravity.
   ExtrinsicOptions mount;
@@ -69,6 +75,10 @@ void visit(V& v, SensorOptions& o) {
   v.field("min_range", o.min_range, "metres", 0.0, 1000.0);
   v.field("max_range", o.max_range, "metres", 0.1, 10000.0);
   v.field("scan_period", o.scan_period, "seconds per sweep", 0.001, 10.0);
+  v.choice("spin", o.spin, "clockwise | counter_clockwise (seen from above)",
+           {"clockwise", "counter_clockwise"});
+  v.field("sweep_start_deg", o.sweep_start_deg,
+          "azimuth where a sweep starts, counter-clockwise from +x", -360.0, 360.0);
   v.section("mount", o.mount, "LiDAR-to-vehicle extrinsic");
   v.section("gps_antenna", o.gps_antenna, "GPS antenna lever arm in the vehicle frame");
 }

@@ -10,7 +10,7 @@ struct FeaturePoint {
   Eigen::Vector3f p = Eigen::Vector3f::Zero();
   int row = 0;  ///< beam, used by LOAM's scan-line correspondence rules
   int col = 0;
-  float time = 0.F;  ///< fraction of the sweep in [0, 1) (for de-skew); 0 when unknown
+  float time = 0.F;  ///< fraction of the sweep in [0, 1) (for de-skew); 0 = at its start
   float curvature = 0.F;
   bool ground = false;
 };

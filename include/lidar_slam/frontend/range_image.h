@@ -19,7 +19,8 @@ struct RangeImage {
   std::vector<float> range;
   /// Point per cell in the vehicle frame (sensor.mount applied), NaN where no return.
   std::vector<Eigen::Vector3f> point;
-  /// Per-point time since sweep start (s), NaN when unknown.
+  /// Per-point time since sweep start (s): the cloud's own, else from the azimuth
+  /// (sweep_time.h); NaN only where the cloud's time is.
   std::vector<float> time;
   /// Index of the scan point that filled the cell, -1 where no return.
   std::vector<std::int32_t> source_index;
