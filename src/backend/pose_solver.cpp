@@ -63,13 +63,14 @@ PoseSolveResult solve_pose(const Pose6& start, const std::vector<LineMatch>& lin
       make_loss(options.robust_loss, options.robust_loss_scale);
   ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  PoseCache cache;  // declared first: outlives the problem's cost functions, which point at it
   ceres::Problem problem(problem_options);
   problem.AddParameterBlock(x.data(), 6);
   for (const LineMatch& m : lines) {
-    problem.AddResidualBlock(PointToLineCost::create(m), loss.get(), x.data());
+    problem.AddResidualBlock(new PointToLineCost(m, cache), loss.get(), x.data());
   }
   for (const PlaneMatch& m : planes) {
-    problem.AddResidualBlock(PointToPlaneCost::create(m), loss.get(), x.data());
+    problem.AddResidualBlock(new PointToPlaneCost(m, cache), loss.get(), x.data());
   }
   std::vector<int> fixed;
   for (int i = 0; i < 6; ++i) {

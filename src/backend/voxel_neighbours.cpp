@@ -88,36 +88,40 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& q, int k, std::vector<Eigen
   points.clear();
   sq_dists.clear();
   if (k <= 0 || !q.allFinite() || cells_.empty()) return;
-  const auto max_sq = static_cast<float>(radius_ * radius_);
-  // The cells overlapping the cube around the ball: 1 to 2 per axis. Cells of twice the radius
-  // scan more points than radius-sized ones (up to 27 cells) but look up far fewer cells,
-  // which is what costs: measured 0.49 against 0.95 us per query (bench_local_map).
-  const auto r = static_cast<float>(radius_);
-  const Eigen::Vector3f lo = q.array() - r, hi = q.array() + r;
-  const std::int64_t x0 = voxel(lo.x(), inv_cell_), x1 = voxel(hi.x(), inv_cell_);
-  const std::int64_t y0 = voxel(lo.y(), inv_cell_), y1 = voxel(hi.y(), inv_cell_);
-  const std::int64_t z0 = voxel(lo.z(), inv_cell_), z1 = voxel(hi.z(), inv_cell_);
   // The k best so far, sorted; k is small (5 to 10), so insertion beats a heap.
   thread_local std::vector<Candidate> best;
-  best.clear();
   const auto limit = static_cast<std::size_t>(k);
-  for (std::int64_t x = x0; x <= x1; ++x) {
-    for (std::int64_t y = y0; y <= y1; ++y) {
-      for (std::int64_t z = z0; z <= z1; ++z) {
-        const auto it = cells_.find(pack(x, y, z));
-        if (it == cells_.end()) continue;
-        for (const Entry& e : it->second) {
-          const float sq = (e.p - q).squaredNorm();
-          if (sq > max_sq) continue;
-          const Candidate c{sq, e.order, &e.p};
-          if (best.size() == limit && !(c < best.back())) continue;
-          if (best.size() < limit) best.push_back(c);
-          std::size_t i = best.size() - 1;
-          for (; i > 0 && c < best[i - 1]; --i) best[i] = best[i - 1];
-          best[i] = c;
+  // Most queries find their k neighbours well inside the radius (a 10-point ground patch
+  // spans about 0.7 m of a 2 m radius), so half the radius is searched first: it usually
+  // overlaps one or two cells instead of four to eight. When k points lie within it they
+  // are exactly the k nearest; otherwise the full radius is searched again.
+  for (const double radius : {0.5 * radius_, radius_}) {
+    best.clear();
+    const auto max_sq = static_cast<float>(radius * radius);
+    const auto r = static_cast<float>(radius);
+    const Eigen::Vector3f lo = q.array() - r, hi = q.array() + r;
+    const std::int64_t x0 = voxel(lo.x(), inv_cell_), x1 = voxel(hi.x(), inv_cell_);
+    const std::int64_t y0 = voxel(lo.y(), inv_cell_), y1 = voxel(hi.y(), inv_cell_);
+    const std::int64_t z0 = voxel(lo.z(), inv_cell_), z1 = voxel(hi.z(), inv_cell_);
+    for (std::int64_t x = x0; x <= x1; ++x) {
+      for (std::int64_t y = y0; y <= y1; ++y) {
+        for (std::int64_t z = z0; z <= z1; ++z) {
+          const auto it = cells_.find(pack(x, y, z));
+          if (it == cells_.end()) continue;
+          for (const Entry& e : it->second) {
+            const float sq = (e.p - q).squaredNorm();
+            if (sq > max_sq) continue;
+            const Candidate c{sq, e.order, &e.p};
+            if (best.size() == limit && !(c < best.back())) continue;
+            if (best.size() < limit) best.push_back(c);
+            std::size_t i = best.size() - 1;
+            for (; i > 0 && c < best[i - 1]; --i) best[i] = best[i - 1];
+            best[i] = c;
+          }
         }
       }
     }
+    if (best.size() == limit) break;
   }
   for (const Candidate& c : best) {
     points.push_back(*c.p);
