@@ -29,7 +29,9 @@ Neighbourhood analyse(const std::vector<Eigen::Vector3f>& points) {
     covariance += d * d.transpose();
   }
   covariance /= static_cast<double>(points.size());
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  // The closed-form 3x3 solution: a third of the time of the iterative one.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+  solver.computeDirect(covariance);
   n.eigenvalues = solver.eigenvalues();
   n.eigenvectors = solver.eigenvectors();
   return n;
@@ -98,6 +100,7 @@ std::vector<LineMatch> match_edges_map(const std::vector<Eigen::Vector3f>& point
                                        const Pose6& pose, const VoxelNeighbours& map,
                                        const MapMatchOptions& options) {
   std::vector<LineMatch> matches;
+  matches.reserve(points.size());
   std::vector<Eigen::Vector3f> near;
   std::vector<float> sq;
   for (const Eigen::Vector3f& p : points) {
@@ -122,6 +125,7 @@ std::vector<PlaneMatch> match_planes_map(const std::vector<Eigen::Vector3f>& poi
                                          const Pose6& pose, const VoxelNeighbours& map,
                                          const MapMatchOptions& options) {
   std::vector<PlaneMatch> matches;
+  matches.reserve(points.size());
   std::vector<Eigen::Vector3f> near;
   std::vector<float> sq;
   for (const Eigen::Vector3f& p : points) {

@@ -4,6 +4,7 @@
 
 #include "lidar_slam/backend/deskew.h"
 #include "lidar_slam/backend/voxel_filter.h"
+#include "lidar_slam/frontend/feature_extraction.h"
 
 namespace lidar_slam {
 namespace {
@@ -22,6 +23,33 @@ MapQuery split_for_map(const Features& features) {
     (f.ground ? q.ground : q.surfaces).push_back(f.p);
   for (const FeaturePoint& f : features.outliers) q.surfaces.push_back(f.p);
   return q;
+}
+
+/// The same clouds with each point's sweep time, voxel filtered for matching; de-skewed anew
+/// at every association (`corrected_query`).
+struct TimedQuery {
+  FeatureCloud edges, surfaces, ground;
+};
+
+TimedQuery timed_query(const Features& features, const MappingOptions& m) {
+  TimedQuery q;
+  FeatureCloud surfaces = features.outliers;
+  for (const FeaturePoint& f : features.less_flat) (f.ground ? q.ground : surfaces).push_back(f);
+  q.edges = voxel_filter(features.less_sharp, m.scan_corner_leaf);
+  q.surfaces = voxel_filter(surfaces, m.scan_surf_leaf);
+  q.ground = voxel_filter(q.ground, m.scan_surf_leaf);
+  return q;
+}
+
+void corrected_query(const TimedQuery& timed, const Eigen::Isometry3d& sweep_motion,
+                     MapQuery& out) {
+  const std::pair<const FeatureCloud*, std::vector<Eigen::Vector3f>*> clouds[] = {
+      {&timed.edges, &out.edges}, {&timed.surfaces, &out.surfaces}, {&timed.ground, &out.ground}};
+  for (const auto& [in, positions] : clouds) {
+    FeatureCloud c = *in;
+    deskew(c, sweep_motion);
+    *positions = lidar_slam::positions(c);
+  }
 }
 
 }  // namespace
@@ -57,11 +85,27 @@ FrameEstimate SlamPipeline::process(const Features& input) {
   if (m.enabled && map_.keyframe_count() > 0 &&
       frames_ % static_cast<std::size_t>(m.every_n_frames) == 0) {
     map_.update(estimate.pose.translation());
-    const MapQuery full = split_for_map(matched);
-    const MapQuery query{voxel_filter(full.edges, m.scan_corner_leaf),
-                         voxel_filter(full.surfaces, m.scan_surf_leaf),
-                         voxel_filter(full.ground, m.scan_surf_leaf)};
-    estimate.mapping = refine_against_map(estimate.pose, query, map_, m);
+    if (deskewing) {
+      // The sweep's motion is the step from the last pose to the estimate, so the query is
+      // corrected again at every association. Correcting it once with the prior feeds each
+      // frame's velocity error back with the opposite sign (a cloud corrected 0.5 d too far
+      // moves the pose 0.5 d back): with the prior alone the pipeline diverged.
+      const TimedQuery timed = timed_query(input, m);
+      MapQuery query;
+      estimate.mapping = refine_against_map(
+          estimate.pose,
+          [&](const Eigen::Isometry3d& pose) -> const MapQuery& {
+            corrected_query(timed, last_pose_.inverse() * pose, query);
+            return query;
+          },
+          map_, m);
+    } else {
+      const MapQuery full = split_for_map(input);
+      const MapQuery query{voxel_filter(full.edges, m.scan_corner_leaf),
+                           voxel_filter(full.surfaces, m.scan_surf_leaf),
+                           voxel_filter(full.ground, m.scan_surf_leaf)};
+      estimate.mapping = refine_against_map(estimate.pose, query, map_, m);
+    }
     estimate.mapped = true;
     if (estimate.mapping.updated) {
       estimate.pose = estimate.mapping.pose;
@@ -90,7 +134,11 @@ FrameEstimate SlamPipeline::process(const Features& input) {
     deskew(corrected, motion);
   }
   const Features& kept = deskewing ? corrected : input;
-  if (m.enabled && map_.wants_keyframe(estimate.pose)) {
+  // With de-skew on, the first sweep's motion is unknown, so it never enters the map: it
+  // would stay there uncorrected, smeared by a whole sweep's motion, for as long as the
+  // vehicle stays within the map radius.
+  const bool motion_known = !config_.odometry.deskew || frames_ > 0;
+  if (m.enabled && motion_known && map_.wants_keyframe(estimate.pose)) {
     const MapQuery full = split_for_map(kept);
     map_.add_keyframe(estimate.pose, voxel_filter(full.edges, m.corner_leaf),
                       voxel_filter(full.surfaces, m.surf_leaf),

@@ -3,6 +3,7 @@
 #include <ceres/ceres.h>
 
 #include <algorithm>
+#include <deque>
 #include <memory>
 
 #include "cost_functors.h"
@@ -63,15 +64,19 @@ PoseSolveResult solve_pose(const Pose6& start, const std::vector<LineMatch>& lin
       make_loss(options.robust_loss, options.robust_loss_scale);
   ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  PoseCache cache;  // declared first: outlives the problem's cost functions, which point at it
+  // The cost functions live in two deques (a few allocations instead of one per residual;
+  // Ceres' cost functions cannot be moved); declared before the problem, they outlive it, as
+  // does the pose cache they point at.
+  problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  PoseCache cache;
+  std::deque<PointToLineCost> line_costs;
+  for (const LineMatch& m : lines) line_costs.emplace_back(m, cache);
+  std::deque<PointToPlaneCost> plane_costs;
+  for (const PlaneMatch& m : planes) plane_costs.emplace_back(m, cache);
   ceres::Problem problem(problem_options);
   problem.AddParameterBlock(x.data(), 6);
-  for (const LineMatch& m : lines) {
-    problem.AddResidualBlock(new PointToLineCost(m, cache), loss.get(), x.data());
-  }
-  for (const PlaneMatch& m : planes) {
-    problem.AddResidualBlock(new PointToPlaneCost(m, cache), loss.get(), x.data());
-  }
+  for (PointToLineCost& c : line_costs) problem.AddResidualBlock(&c, loss.get(), x.data());
+  for (PointToPlaneCost& c : plane_costs) problem.AddResidualBlock(&c, loss.get(), x.data());
   std::vector<int> fixed;
   for (int i = 0; i < 6; ++i) {
     if (std::find(options.free_parameters.begin(), options.free_parameters.end(), i) ==

@@ -35,6 +35,13 @@ MapMatchOptions ground_matching(const MappingOptions& m) {
 
 ScanToMapResult refine_against_map(const Eigen::Isometry3d& predicted, const MapQuery& scan,
                                    const LocalMap& map, const MappingOptions& mapping) {
+  return refine_against_map(
+      predicted, [&scan](const Eigen::Isometry3d&) -> const MapQuery& { return scan; }, map,
+      mapping);
+}
+
+ScanToMapResult refine_against_map(const Eigen::Isometry3d& predicted, const QueryAtPose& query_at,
+                                   const LocalMap& map, const MappingOptions& mapping) {
   ScanToMapResult result;
   result.pose = predicted;
   if (map.edges().size() < kMinMapEdges ||
@@ -54,6 +61,7 @@ ScanToMapResult refine_against_map(const Eigen::Isometry3d& predicted, const Map
       (mapping.max_iterations + mapping.reassociate_every - 1) / mapping.reassociate_every;
   Pose6 x = to_pose6(predicted);
   for (int round = 0; round < rounds; ++round) {
+    const MapQuery& scan = query_at(to_isometry(x));
     const std::vector<LineMatch> lines = match_edges_map(scan.edges, x, map.edges(), edge_match);
     std::vector<PlaneMatch> planes =
         match_planes_map(scan.surfaces, x, map.surfaces(), surface_match);

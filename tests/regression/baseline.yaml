@@ -4,25 +4,27 @@
 # legitimate numeric changes (compiler, platform, small algorithm changes): about 35 % of the
 # value, at least 0.25 percentage points, rounded up to 0.05.
 #
-# Measured 2026-12-13 at commit f470061 with
+# Measured 2026-12-13 after the mapping defaults changed (keyframe_distance 0.3 -> 0.6 m,
+# max_iterations 6 -> 4; KITTI's config keeps 6, its entries are unchanged) with
 #   tests/regression/run_gate.sh BUILD
 # demo: full 150 frames, offroad_atv: first 200 frames, both against the simulator's
 # ground-truth poses (alignment origin); kitti_2011_09_26_drive_0005: 154 frames against the
 # OXTS reference eval.reference = ins (configs/hdl64e_kitti.yaml), IMU-to-LiDAR calib applied,
 # alignment origin. Distances: demo 22.358 m, offroad_atv 118.228 m, kitti 71.357 m.
-# Previous baseline (before the scan-to-map changes of 09d024e/acba7b2): demo 0.774/0.721/0.615,
+# Before that change (f470061): demo 0.096/0.147/0.186, offroad_atv 0.453/0.569/2.537.
+# Earlier baseline (before the scan-to-map changes of 09d024e/acba7b2): demo 0.774/0.721/0.615,
 # offroad_atv 1.024/1.137/1.588, kitti 0.753/0.776/0.759 (lego/refined/gpf). gpf on offroad_atv
 # got worse (1.59 -> 2.54 %): its ground on the tilted mount over rolling terrain is poor (recall
 # 0.25, docs/ALGORITHMS.md) and the map now leans on ground planes; every other entry improved.
 sequences:
   demo:
-    lego: {drift_pct: 0.096, tolerance_pct: 0.25}
-    refined: {drift_pct: 0.147, tolerance_pct: 0.25}
-    gpf: {drift_pct: 0.186, tolerance_pct: 0.25}
+    lego: {drift_pct: 0.086, tolerance_pct: 0.25}
+    refined: {drift_pct: 0.095, tolerance_pct: 0.25}
+    gpf: {drift_pct: 0.142, tolerance_pct: 0.25}
   offroad_atv:
-    lego: {drift_pct: 0.453, tolerance_pct: 0.25}
-    refined: {drift_pct: 0.569, tolerance_pct: 0.25}
-    gpf: {drift_pct: 2.537, tolerance_pct: 0.90}
+    lego: {drift_pct: 0.399, tolerance_pct: 0.25}
+    refined: {drift_pct: 0.531, tolerance_pct: 0.25}
+    gpf: {drift_pct: 2.168, tolerance_pct: 0.80}
   kitti_2011_09_26_drive_0005:
     lego: {drift_pct: 0.656, tolerance_pct: 0.25}
     refined: {drift_pct: 0.577, tolerance_pct: 0.25}

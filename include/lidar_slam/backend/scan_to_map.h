@@ -1,6 +1,7 @@
 #pragma once
 // Scan-to-map 6-DoF refinement of a predicted pose (reference section 6).
 #include <Eigen/Geometry>
+#include <functional>
 #include <vector>
 
 #include "lidar_slam/backend/local_map.h"
@@ -25,6 +26,15 @@ struct MapQuery {
 
 /// The map must have been updated.
 ScanToMapResult refine_against_map(const Eigen::Isometry3d& predicted, const MapQuery& scan,
+                                   const LocalMap& map, const MappingOptions& mapping);
+
+/// The scan's clouds at a pose estimate, asked for before every association. With de-skew
+/// they depend on it: the sweep's motion is the step from the previous pose to this one.
+using QueryAtPose = std::function<const MapQuery&(const Eigen::Isometry3d& pose)>;
+
+/// The same with the query re-made at every association from the current estimate, so the
+/// pose and the de-skew that depends on it converge together.
+ScanToMapResult refine_against_map(const Eigen::Isometry3d& predicted, const QueryAtPose& query_at,
                                    const LocalMap& map, const MappingOptions& mapping);
 
 }  // namespace lidar_slam
