@@ -28,5 +28,3 @@ mapping:
   keyframe_distance: 1.0
   corner_leaf: 0.4
   surf_leaf: 0.8
-  # Three associations of two LM iterations (the default is two): 0.577 % against 0.614 %.
-  max_iterations: 6

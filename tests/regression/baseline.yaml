@@ -4,8 +4,8 @@
 # legitimate numeric changes (compiler, platform, small algorithm changes): about 35 % of the
 # value, at least 0.25 percentage points, rounded up to 0.05.
 #
-# Measured 2026-12-13 after the mapping defaults changed (keyframe_distance 0.3 -> 0.6 m,
-# max_iterations 6 -> 4; KITTI's config keeps 6, its entries are unchanged) with
+# Measured 2026-12-13 after the mapping default keyframe_distance changed from 0.3 to 0.6 m
+# (KITTI's config sets its own 1.0 m; its entries are unchanged) with
 #   tests/regression/run_gate.sh BUILD
 # demo: full 150 frames, offroad_atv: first 200 frames, both against the simulator's
 # ground-truth poses (alignment origin); kitti_2011_09_26_drive_0005: 154 frames against the
@@ -18,13 +18,13 @@
 # 0.25, docs/ALGORITHMS.md) and the map now leans on ground planes; every other entry improved.
 sequences:
   demo:
-    lego: {drift_pct: 0.086, tolerance_pct: 0.25}
-    refined: {drift_pct: 0.095, tolerance_pct: 0.25}
-    gpf: {drift_pct: 0.142, tolerance_pct: 0.25}
+    lego: {drift_pct: 0.089, tolerance_pct: 0.25}
+    refined: {drift_pct: 0.100, tolerance_pct: 0.25}
+    gpf: {drift_pct: 0.111, tolerance_pct: 0.25}
   offroad_atv:
-    lego: {drift_pct: 0.399, tolerance_pct: 0.25}
-    refined: {drift_pct: 0.531, tolerance_pct: 0.25}
-    gpf: {drift_pct: 2.168, tolerance_pct: 0.80}
+    lego: {drift_pct: 0.330, tolerance_pct: 0.25}
+    refined: {drift_pct: 0.508, tolerance_pct: 0.25}
+    gpf: {drift_pct: 1.702, tolerance_pct: 0.60}
   kitti_2011_09_26_drive_0005:
     lego: {drift_pct: 0.656, tolerance_pct: 0.25}
     refined: {drift_pct: 0.577, tolerance_pct: 0.25}

@@ -35,8 +35,8 @@ struct MappingOptions {
   bool enabled = true;
   int every_n_frames = 1;          ///< scan-to-map cadence (LeGO: about 3 at 10 Hz)
   /// Metres between keyframes. LeGO takes 0.3; 0.6 (a keyframe every frame or two at
-  /// off-road speeds) gave lower drift on all three simulated scenarios and every method,
-  /// with fewer map updates (docs/ALGORITHMS.md, back end).
+  /// off-road speeds) drifts less on the simulated drives and updates the map less often
+  /// (offroad_atv, 1000 frames: 0.50 % against 0.79 %, 153 against 145 frames/s).
   double keyframe_distance = 0.6;
   double keyframe_radius = 50.0;   ///< metres, local map from keyframes within this
   int max_keyframes = 50;          ///< bound on local-map keyframes
@@ -69,10 +69,10 @@ struct MappingOptions {
   /// centimetres is more likely a wrong correspondence than a pose error.
   std::string robust_loss = "huber";
   double robust_loss_scale = 0.05;
-  /// LM iterations in all (LeGO: 10). Two associations of two iterations suffice from the
-  /// odometry's start on VLP-16 scans, and cost a third less than three; the HDL-64E config
-  /// keeps 6 (drive 0005: 0.577 % against 0.614 % with 4).
-  int max_iterations = 4;
+  /// LM iterations in all (LeGO: 10): three associations of two. Two associations (4) are a
+  /// fifth faster but drift more over long drives (offroad_atv, 1000 frames: 1.28 % against
+  /// 0.50 %; KITTI 0005: 0.614 % against 0.577 %).
+  int max_iterations = 6;
   int reassociate_every = 2;  ///< LM iterations between map correspondence searches
   int min_residuals = 50;
   double degeneracy_eigenvalue = 100.0;
