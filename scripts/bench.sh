@@ -53,6 +53,21 @@ if "$build/lidar_slam" simulate --scenario "$here/data_samples/scenarios/offroad
     --gt-poses "$out/sim/poses.tum" --out "$out/sim_run/eval" >/dev/null 2>&1 || true
 fi
 
+# The other simulated VLP-16 scenarios, for their rates: a campus with buildings (about four
+# times the off-road trail's features) and the short demo drive.
+for spec in campus_slopes:200 demo:150; do
+  name=${spec%%:*}
+  echo "== simulate + run VLP-16 $name" >&2
+  rm -rf "$out/sim_$name" "$out/sim_${name}_run"
+  "$build/lidar_slam" simulate --scenario "$here/data_samples/scenarios/$name.yaml" \
+    --frames "${spec##*:}" --out "$out/sim_$name" >/dev/null 2>&1 || continue
+  /usr/bin/time -v -o "$out/sim_${name}_run.time" $one_core "$build/lidar_slam" run --quiet \
+    --config "$out/sim_$name/config.yaml" --input "$out/sim_$name" --out "$out/sim_${name}_run" \
+    2>"$out/sim_${name}_run.log" || continue
+  "$build/lidar_slam" eval --trajectory "$out/sim_${name}_run/trajectory.tum" \
+    --gt-poses "$out/sim_$name/poses.tum" --out "$out/sim_${name}_run/eval" >/dev/null 2>&1 || true
+done
+
 python3 - "$out" "$doc" "$sim_ok" <<'PY'
 import json, os, re, subprocess, sys, datetime
 out, doc, sim_ok = sys.argv[1], sys.argv[2], sys.argv[3] == "1"
@@ -110,6 +125,16 @@ if sim_ok:
     L.append("### Simulated VLP-16: offroad_atv, first 1000 frames, --ground refined\n")
     L.append(f"- {r['frames']} frames, wall {r['hz']:.1f} Hz, CPU {r['frames']/c:.1f} Hz, peak RSS {rss_mb(os.path.join(out, 'sim_run.time')):.0f} MB (target < 1024 MB), drift {drift(os.path.join(out, 'sim_run'))} against the simulator's poses")
     L.append("- mean ms per frame: " + ", ".join(f"{k} {v['mean']:.1f}" for k, v in sorted(st.items())) + "\n")
+L.append("### Other simulated VLP-16 scenarios, --ground refined\n")
+L.append("| scenario | frames | wall Hz | CPU Hz | mapping ms | less-flat features | drift |")
+L.append("|---|---|---|---|---|---|---|")
+for name in ["campus_slopes", "demo"]:
+    p = os.path.join(out, f"sim_{name}_run", "run.json")
+    if not os.path.exists(p):
+        L.append(f"| {name} | failed, see bench-results/sim_{name}_run.log |"); continue
+    r = json.load(open(p)); c = cpu_s(os.path.join(out, f"sim_{name}_run.time"))
+    L.append(f"| {name} | {r['frames']} | {r['hz']:.1f} | {r['frames']/c:.1f} | {r['stage_ms']['mapping']['mean']:.1f} | {r['features_mean']['less_flat']:.0f} | {drift(os.path.join(out, f'sim_{name}_run'))} |")
+L.append("")
 L.append("### Google Benchmark binaries (tests/bench)\n")
 for f in sorted(os.listdir(out)):
     if f.startswith("bench_") and f.endswith(".txt"):

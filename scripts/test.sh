@@ -27,7 +27,9 @@ fi
 if [[ "${LIDAR_SLAM_SKIP_SANITIZERS:-0}" != 1 ]]; then
   stage "sanitizer build (ASan + UBSan) of every test and of the lidar_slam binary"
   asan="$build-asan"
-  cmake -S "$root" -B "$asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIDAR_SLAM_SANITIZE=ON \
+  # -O1 -g1: the sanitizers need no more, and this build is most of the suite's time.
+  cmake -S "$root" -B "$asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DLIDAR_SLAM_SANITIZE=ON \
     -DLIDAR_SLAM_BENCHMARKS=OFF -DLIDAR_SLAM_DATA_DIR="$build/data" > /dev/null
   # The CLI, app and integration tests run the lidar_slam of this build tree as a child
   # (LIDAR_SLAM_BINARY), so the binary is sanitized too and inherits the options below.

@@ -44,15 +44,15 @@ std::uint64_t VoxelNeighbours::leaf_key(const Eigen::Vector3f& p) const {
 }
 
 void VoxelNeighbours::erase_from_cell(std::uint64_t cell, std::uint64_t leaf) {
-  const auto it = cells_.find(cell);
-  if (it == cells_.end()) return;
-  std::vector<Entry>& entries = it->second;
+  std::vector<Entry>* found = cells_.find(cell);
+  if (found == nullptr) return;
+  std::vector<Entry>& entries = *found;
   const auto e = std::find_if(entries.begin(), entries.end(),
                               [leaf](const Entry& x) { return x.leaf == leaf; });
   if (e == entries.end()) return;
   entries.erase(e);  // keeps the order of the others: results stay deterministic
   --size_;
-  if (entries.empty()) cells_.erase(it);
+  if (entries.empty()) cells_.erase(cell);
 }
 
 void VoxelNeighbours::insert(const std::vector<Eigen::Vector3f>& points, int owner) {
@@ -87,7 +87,7 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& q, int k, std::vector<Eigen
                               std::vector<float>& sq_dists) const {
   points.clear();
   sq_dists.clear();
-  if (k <= 0 || !q.allFinite() || cells_.empty()) return;
+  if (k <= 0 || !q.allFinite() || size_ == 0) return;
   // The k best so far, sorted; k is small (5 to 10), so insertion beats a heap.
   thread_local std::vector<Candidate> best;
   const auto limit = static_cast<std::size_t>(k);
@@ -106,9 +106,9 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& q, int k, std::vector<Eigen
     for (std::int64_t x = x0; x <= x1; ++x) {
       for (std::int64_t y = y0; y <= y1; ++y) {
         for (std::int64_t z = z0; z <= z1; ++z) {
-          const auto it = cells_.find(pack(x, y, z));
-          if (it == cells_.end()) continue;
-          for (const Entry& e : it->second) {
+          const std::vector<Entry>* cell = cells_.find(pack(x, y, z));
+          if (cell == nullptr) continue;
+          for (const Entry& e : *cell) {
             const float sq = (e.p - q).squaredNorm();
             if (sq > max_sq) continue;
             const Candidate c{sq, e.order, &e.p};

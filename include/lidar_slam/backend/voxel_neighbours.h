@@ -16,6 +16,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "lidar_slam/backend/cell_table.h"
+
 namespace lidar_slam {
 
 class VoxelNeighbours {
@@ -53,7 +55,7 @@ class VoxelNeighbours {
 
   double leaf_ = 0.0, radius_ = 1.0;
   double inv_leaf_ = 0.0, inv_cell_ = 0.5;  ///< cells are twice the radius
-  std::unordered_map<std::uint64_t, std::vector<Entry>> cells_;
+  CellTable<std::vector<Entry>> cells_;
   std::unordered_map<std::uint64_t, Owner> leaves_;  ///< thinning voxel -> who holds it
   std::uint64_t next_order_ = 0;
   std::size_t size_ = 0;
