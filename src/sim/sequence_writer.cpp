@@ -62,6 +62,17 @@ SimulateSummary simulate_sequence(const Scenario& input, const SimulateOptions& 
   if (!ec) fs::create_directories(partial / "labels", ec);
   if (ec) throw_input_error(partial.string(), -1, "cannot create folder: " + ec.message());
 
+  // A failure anywhere below (a full disk, say) leaves nothing behind: the partial folder
+  // goes, and the previous output, if any, stays as it was.
+  struct RemoveOnFailure {
+    fs::path dir;
+    bool keep = false;
+    ~RemoveOnFailure() {
+      std::error_code ignored;
+      if (!keep) fs::remove_all(dir, ignored);
+    }
+  } cleanup{partial};
+
   SimulateSummary summary;
   summary.frames = frames;
   summary.seed = scenario.seed;
@@ -94,6 +105,7 @@ SimulateSummary simulate_sequence(const Scenario& input, const SimulateOptions& 
   fs::remove_all(out, ec);
   fs::rename(partial, out, ec);
   if (ec) throw_input_error(out.string(), -1, "cannot rename the finished output: " + ec.message());
+  cleanup.keep = true;
 
   summary.duration = sim.frame_time(frames - 1);
   summary.path_length = sim.path().distance_at(summary.duration);

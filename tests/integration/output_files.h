@@ -11,6 +11,16 @@
 
 namespace lidar_slam::testing {
 
+/// An empty folder for one test, `suite/name` under the build tree's test_scratch (next to
+/// the unpacked data): CTest runs tests as parallel processes, so each gets its own.
+inline std::filesystem::path scratch_dir(const std::string& suite, const std::string& name) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(LIDAR_SLAM_DATA_DIR).parent_path() / "test_scratch" / suite / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
 inline std::string bytes(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -30,13 +30,7 @@ using testing::without_timing;
 
 const std::string kConfig = std::string(LIDAR_SLAM_SOURCE_DIR) + "/configs/vlp16.yaml";
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir =
-      fs::path(LIDAR_SLAM_DATA_DIR).parent_path() / "test_scratch" / "determinism" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return testing::scratch_dir("determinism", name); }
 
 std::vector<std::string> split(const std::string& line, char separator) {
   std::vector<std::string> cells;

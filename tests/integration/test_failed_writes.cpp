@@ -33,13 +33,7 @@ using testing::without_timing;
 
 const std::string kConfig = std::string(LIDAR_SLAM_SOURCE_DIR) + "/configs/vlp16.yaml";
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir =
-      fs::path(LIDAR_SLAM_DATA_DIR).parent_path() / "test_scratch" / "failed_writes" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return testing::scratch_dir("failed_writes", name); }
 
 /// A folder for one test holding its own street input: CTest runs the tests of this file
 /// as parallel processes, so nothing may be shared between them.
@@ -183,6 +177,29 @@ TEST(FullDisk, ForcedRerunThatFailsLeavesNoEarlierResultLookingCurrent) {
   for (const auto& [name, path] : files_under(out)) {
     EXPECT_NE(fs::path(name).extension(), ".part") << name << " left behind";
   }
+}
+
+// `simulate` writes into OUT.partial and renames it at the end; a failed write must leave
+// neither folder, and an earlier finished sequence in OUT must survive untouched.
+TEST(FullDisk, SimulateLeavesNoPartialFolderAndKeepsTheEarlierSequence) {
+  const fs::path dir = scratch("simulate");
+  const fs::path out = dir / "seq";
+  const fs::path partial = out.string() + ".partial";
+  const std::vector<std::string> args = {
+      "simulate", "--scenario",
+      std::string(LIDAR_SLAM_SOURCE_DIR) + "/data_samples/scenarios/demo.yaml", "--frames", "2"};
+  const Outcome fresh = run_cli(args, out, 100000);  // a frame file is about 300 kB
+  EXPECT_EQ(fresh.code, exit_code::kBadInput) << fresh.err;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(partial)) << "the partial folder is left behind";
+
+  ASSERT_EQ(run_cli(args, out, 0).code, 0);
+  const std::string poses = bytes(out / "poses.tum");
+  const Outcome failed = run_cli(args, out, 100000);
+  EXPECT_EQ(failed.code, exit_code::kBadInput) << failed.err;
+  EXPECT_FALSE(fs::exists(partial)) << "the partial folder is left behind";
+  EXPECT_EQ(bytes(out / "poses.tum"), poses) << "the earlier sequence was damaged";
+  EXPECT_TRUE(fs::exists(out / "scenario.yaml"));
 }
 
 }  // namespace

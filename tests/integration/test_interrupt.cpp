@@ -14,6 +14,7 @@
 #include "cli_process.h"
 #include "hostile_scene.h"
 #include "lidar_slam/common/error.h"
+#include "output_files.h"
 
 namespace lidar_slam {
 namespace {
@@ -26,13 +27,7 @@ const std::string kSource = LIDAR_SLAM_SOURCE_DIR;
 const fs::path kDrive = fs::path(LIDAR_SLAM_DATA_DIR) / "kitti_2011_09_26_drive_0005";
 constexpr std::size_t kDriveFrames = 154;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir =
-      fs::path(LIDAR_SLAM_DATA_DIR).parent_path() / "test_scratch" / "interrupt" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return testing::scratch_dir("interrupt", name); }
 
 std::vector<std::string> run_args(const fs::path& input, const fs::path& out,
                                   const std::string& config = "configs/hdl64e_kitti.yaml") {
