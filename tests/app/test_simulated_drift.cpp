@@ -152,31 +152,35 @@ TEST(SimulatedDrift, RefinedStaysUnderOnePercentOnOffroadAtv) {
 // 0.067 / 0.235 deg, final drift 0.32 / 0.11 %; offroad_atv 0.31 / 0.37 deg, 5.5 / 2.0 %.
 // The final drift is worse with de-skew; docs/ALGORITHMS.md (back end, de-skew) says why it
 // stays off by default.
+/// One distorted sequence run with and without de-skew, evaluated with RPE over 1 m.
+struct DeskewComparison {
+  nlohmann::json with, without;
+  double rpe_with = 0.0, rpe_without = 0.0;  ///< rotation, degrees
+};
+
+DeskewComparison compare_deskew(const std::string& scenario) {
+  const fs::path seq = simulate_distorted(scenario, 200);
+  DeskewComparison c;
+  c.with = evaluate(seq, run(seq, "refined"), 1.0);
+  c.without = evaluate(seq, run(seq, "refined", config_without_deskew(seq), "_no_deskew"), 1.0);
+  c.rpe_with = c.with["rpe"]["rotation_rmse_deg"].get<double>();
+  c.rpe_without = c.without["rpe"]["rotation_rmse_deg"].get<double>();
+  std::printf("RPE rotation over 1 m: %.3f deg with de-skew, %.3f without\n", c.rpe_with,
+              c.rpe_without);
+  return c;
+}
+
 TEST(DistortedSweeps, DeskewMakesTheLocalMotionMoreAccurateOnTheDemoDrive) {
-  const fs::path seq = simulate_distorted("demo", 200);
-  const nlohmann::json with = evaluate(seq, run(seq, "refined"), 1.0);
-  const nlohmann::json without =
-      evaluate(seq, run(seq, "refined", config_without_deskew(seq), "_no_deskew"), 1.0);
-  const double rpe_with = with["rpe"]["rotation_rmse_deg"].get<double>();
-  const double rpe_without = without["rpe"]["rotation_rmse_deg"].get<double>();
-  std::printf("RPE rotation over 1 m: %.3f deg with de-skew, %.3f without\n", rpe_with,
-              rpe_without);
-  EXPECT_LT(rpe_with, 0.5 * rpe_without);
-  EXPECT_LT(with["rpe"]["rmse_m"].get<double>(), 0.5 * without["rpe"]["rmse_m"].get<double>());
-  EXPECT_LT(with["drift_pct"].get<double>(), 1.0);
+  const DeskewComparison c = compare_deskew("demo");
+  EXPECT_LT(c.rpe_with, 0.5 * c.rpe_without);
+  EXPECT_LT(c.with["rpe"]["rmse_m"].get<double>(), 0.5 * c.without["rpe"]["rmse_m"].get<double>());
+  EXPECT_LT(c.with["drift_pct"].get<double>(), 1.0);
 }
 
 TEST(DistortedSweeps, DeskewNeverDivergesOnTheOffroadTrail) {
-  const fs::path seq = simulate_distorted("offroad_atv", 200);
-  const nlohmann::json with = evaluate(seq, run(seq, "refined"), 1.0);
-  const nlohmann::json without =
-      evaluate(seq, run(seq, "refined", config_without_deskew(seq), "_no_deskew"), 1.0);
-  const double rpe_with = with["rpe"]["rotation_rmse_deg"].get<double>();
-  const double rpe_without = without["rpe"]["rotation_rmse_deg"].get<double>();
-  std::printf("RPE rotation over 1 m: %.3f deg with de-skew, %.3f without\n", rpe_with,
-              rpe_without);
-  EXPECT_LT(rpe_with, rpe_without);
-  EXPECT_LT(with["drift_pct"].get<double>(), 8.0);
+  const DeskewComparison c = compare_deskew("offroad_atv");
+  EXPECT_LT(c.rpe_with, c.rpe_without);
+  EXPECT_LT(c.with["drift_pct"].get<double>(), 8.0);
 }
 
 // The corridor's first 400 frames (40 m between bare walls) leave the motion along its axis
