@@ -59,63 +59,26 @@ SlamPipeline::SlamPipeline(const Config& config)
 
 FrameEstimate SlamPipeline::process(const Features& input) {
   FrameEstimate estimate;
-  auto start = std::chrono::steady_clock::now();
   // De-skew takes the velocity of the last mapped poses: scan-to-scan odometry alone is too
   // noisy for it (frame-to-frame errors of 20 % on VLP-16), and a sweep corrected with the
   // wrong velocity is deformed differently every frame, which hurts more than the steady
   // smear of not correcting at all.
   const bool deskewing = config_.odometry.deskew && frames_ > 0;
+  auto start = std::chrono::steady_clock::now();
   Features corrected;
   if (deskewing) {
     corrected = input;
     deskew(corrected, velocity_);
   }
-  const Features& matched = deskewing ? corrected : input;
-  estimate.odometry = odometry_.estimate(matched, last_motion_);
+  run_odometry(deskewing ? corrected : input, estimate);
   estimate.odometry_ms = ms_since(start);
-  last_motion_ = estimate.odometry.motion;
-  odom_pose_ = odom_pose_ * last_motion_;
-  estimate.degenerate = estimate.odometry.degenerate();
-  estimate.skipped = estimate.odometry.kept_prior || estimate.odometry.fell_back;
 
-  // Between map updates the odometry carries the latest map correction forward.
-  estimate.pose = correction_ * odom_pose_;
   start = std::chrono::steady_clock::now();
   const MappingOptions& m = config_.mapping;
   if (m.enabled && map_.keyframe_count() > 0 &&
       frames_ % static_cast<std::size_t>(m.every_n_frames) == 0) {
-    map_.update(estimate.pose.translation());
-    if (deskewing) {
-      // The sweep's motion is the step from the last pose to the estimate, so the query is
-      // corrected again at every association. Correcting it once with the prior feeds each
-      // frame's velocity error back with the opposite sign (a cloud corrected 0.5 d too far
-      // moves the pose 0.5 d back): with the prior alone the pipeline diverged.
-      const TimedQuery timed = timed_query(input, m);
-      MapQuery query;
-      estimate.mapping = refine_against_map(
-          estimate.pose,
-          [&](const Eigen::Isometry3d& pose) -> const MapQuery& {
-            corrected_query(timed, last_pose_.inverse() * pose, query);
-            return query;
-          },
-          map_, m);
-    } else {
-      const MapQuery full = split_for_map(input);
-      const MapQuery query{voxel_filter(full.edges, m.scan_corner_leaf),
-                           voxel_filter(full.surfaces, m.scan_surf_leaf),
-                           voxel_filter(full.ground, m.scan_surf_leaf)};
-      estimate.mapping = refine_against_map(estimate.pose, query, map_, m);
-    }
-    estimate.mapped = true;
-    if (estimate.mapping.updated) {
-      estimate.pose = estimate.mapping.pose;
-      correction_ = estimate.pose * odom_pose_.inverse();
-    } else {
-      estimate.skipped = true;
-    }
-    estimate.degenerate = estimate.degenerate || estimate.mapping.weak_directions > 0;
+    refine_with_map(input, deskewing, estimate);
   }
-
   if (!is_finite(estimate.pose)) {  // never expected; a NaN must not reach the trajectory
     estimate.pose = last_pose_;
     estimate.skipped = true;
@@ -134,16 +97,7 @@ FrameEstimate SlamPipeline::process(const Features& input) {
     deskew(corrected, motion);
   }
   const Features& kept = deskewing ? corrected : input;
-  // With de-skew on, the first sweep's motion is unknown, so it never enters the map: it
-  // would stay there uncorrected, smeared by a whole sweep's motion, for as long as the
-  // vehicle stays within the map radius.
-  const bool motion_known = !config_.odometry.deskew || frames_ > 0;
-  if (m.enabled && motion_known && map_.wants_keyframe(estimate.pose)) {
-    const MapQuery full = split_for_map(kept);
-    map_.add_keyframe(estimate.pose, voxel_filter(full.edges, m.corner_leaf),
-                      voxel_filter(full.surfaces, m.surf_leaf),
-                      voxel_filter(full.ground, m.surf_leaf));
-  }
+  add_keyframe_if_due(kept, estimate.pose);
   estimate.mapping_ms = ms_since(start);
   start = std::chrono::steady_clock::now();
   odometry_.keep_as_reference(kept);
@@ -153,6 +107,63 @@ FrameEstimate SlamPipeline::process(const Features& input) {
   last_pose_ = estimate.pose;
   ++frames_;
   return estimate;
+}
+
+void SlamPipeline::run_odometry(const Features& matched, FrameEstimate& estimate) {
+  estimate.odometry = odometry_.estimate(matched, last_motion_);
+  last_motion_ = estimate.odometry.motion;
+  odom_pose_ = odom_pose_ * last_motion_;
+  estimate.degenerate = estimate.odometry.degenerate();
+  estimate.skipped = estimate.odometry.kept_prior || estimate.odometry.fell_back;
+  // Between map updates the odometry carries the latest map correction forward.
+  estimate.pose = correction_ * odom_pose_;
+}
+
+void SlamPipeline::refine_with_map(const Features& input, bool deskewing, FrameEstimate& estimate) {
+  const MappingOptions& m = config_.mapping;
+  map_.update(estimate.pose.translation());
+  if (deskewing) {
+    // The sweep's motion is the step from the last pose to the estimate, so the query is
+    // corrected again at every association. Correcting it once with the prior feeds each
+    // frame's velocity error back with the opposite sign (a cloud corrected 0.5 d too far
+    // moves the pose 0.5 d back): with the prior alone the pipeline diverged.
+    const TimedQuery timed = timed_query(input, m);
+    MapQuery query;
+    estimate.mapping = refine_against_map(
+        estimate.pose,
+        [&](const Eigen::Isometry3d& pose) -> const MapQuery& {
+          corrected_query(timed, last_pose_.inverse() * pose, query);
+          return query;
+        },
+        map_, m);
+  } else {
+    const MapQuery full = split_for_map(input);
+    const MapQuery query{voxel_filter(full.edges, m.scan_corner_leaf),
+                         voxel_filter(full.surfaces, m.scan_surf_leaf),
+                         voxel_filter(full.ground, m.scan_surf_leaf)};
+    estimate.mapping = refine_against_map(estimate.pose, query, map_, m);
+  }
+  estimate.mapped = true;
+  if (estimate.mapping.updated) {
+    estimate.pose = estimate.mapping.pose;
+    correction_ = estimate.pose * odom_pose_.inverse();
+  } else {
+    estimate.skipped = true;
+  }
+  estimate.degenerate = estimate.degenerate || estimate.mapping.weak_directions > 0;
+}
+
+void SlamPipeline::add_keyframe_if_due(const Features& kept, const Eigen::Isometry3d& pose) {
+  const MappingOptions& m = config_.mapping;
+  // With de-skew on, the first sweep's motion is unknown, so it never enters the map: it
+  // would stay there uncorrected, smeared by a whole sweep's motion, for as long as the
+  // vehicle stays within the map radius.
+  const bool motion_known = !config_.odometry.deskew || frames_ > 0;
+  if (!m.enabled || !motion_known || !map_.wants_keyframe(pose)) return;
+  const MapQuery full = split_for_map(kept);
+  map_.add_keyframe(pose, voxel_filter(full.edges, m.corner_leaf),
+                    voxel_filter(full.surfaces, m.surf_leaf),
+                    voxel_filter(full.ground, m.surf_leaf));
 }
 
 }  // namespace lidar_slam

@@ -33,6 +33,12 @@ class SlamPipeline {
   std::size_t frames() const { return frames_; }
 
  private:
+  /// Scan-to-scan motion from the odometry's prior; the pose it gives with the map correction.
+  void run_odometry(const Features& matched, FrameEstimate& estimate);
+  /// Scan-to-map refinement of estimate.pose (with de-skew, re-corrected at every association).
+  void refine_with_map(const Features& input, bool deskewing, FrameEstimate& estimate);
+  void add_keyframe_if_due(const Features& kept, const Eigen::Isometry3d& pose);
+
   Config config_;
   TwoStepOdometry odometry_;
   LocalMap map_;
