@@ -75,9 +75,13 @@ FrameEstimate SlamPipeline::process(const Features& input) {
 
   start = std::chrono::steady_clock::now();
   const MappingOptions& m = config_.mapping;
+  // Without de-skew the scan's map clouds serve both the map query and the keyframe: split
+  // once.
+  MapQuery clouds;
+  if (m.enabled && !deskewing) clouds = split_for_map(input);
   if (m.enabled && map_.keyframe_count() > 0 &&
       frames_ % static_cast<std::size_t>(m.every_n_frames) == 0) {
-    refine_with_map(input, deskewing, estimate);
+    refine_with_map(input, clouds, deskewing, estimate);
   }
   if (!is_finite(estimate.pose)) {  // never expected; a NaN must not reach the trajectory
     estimate.pose = last_pose_;
@@ -97,7 +101,9 @@ FrameEstimate SlamPipeline::process(const Features& input) {
     deskew(corrected, motion);
   }
   const Features& kept = deskewing ? corrected : input;
-  add_keyframe_if_due(kept, estimate.pose);
+  if (keyframe_due(estimate.pose)) {
+    add_keyframe(deskewing ? split_for_map(kept) : clouds, estimate.pose);
+  }
   estimate.mapping_ms = ms_since(start);
   start = std::chrono::steady_clock::now();
   odometry_.keep_as_reference(kept);
@@ -119,7 +125,8 @@ void SlamPipeline::run_odometry(const Features& matched, FrameEstimate& estimate
   estimate.pose = correction_ * odom_pose_;
 }
 
-void SlamPipeline::refine_with_map(const Features& input, bool deskewing, FrameEstimate& estimate) {
+void SlamPipeline::refine_with_map(const Features& input, const MapQuery& clouds, bool deskewing,
+                                   FrameEstimate& estimate) {
   const MappingOptions& m = config_.mapping;
   map_.update(estimate.pose.translation());
   if (deskewing) {
@@ -137,10 +144,9 @@ void SlamPipeline::refine_with_map(const Features& input, bool deskewing, FrameE
         },
         map_, m);
   } else {
-    const MapQuery full = split_for_map(input);
-    const MapQuery query{voxel_filter(full.edges, m.scan_corner_leaf),
-                         voxel_filter(full.surfaces, m.scan_surf_leaf),
-                         voxel_filter(full.ground, m.scan_surf_leaf)};
+    const MapQuery query{voxel_filter(clouds.edges, m.scan_corner_leaf),
+                         voxel_filter(clouds.surfaces, m.scan_surf_leaf),
+                         voxel_filter(clouds.ground, m.scan_surf_leaf)};
     estimate.mapping = refine_against_map(estimate.pose, query, map_, m);
   }
   estimate.mapped = true;
@@ -153,14 +159,16 @@ void SlamPipeline::refine_with_map(const Features& input, bool deskewing, FrameE
   estimate.degenerate = estimate.degenerate || estimate.mapping.weak_directions > 0;
 }
 
-void SlamPipeline::add_keyframe_if_due(const Features& kept, const Eigen::Isometry3d& pose) {
-  const MappingOptions& m = config_.mapping;
+bool SlamPipeline::keyframe_due(const Eigen::Isometry3d& pose) const {
   // With de-skew on, the first sweep's motion is unknown, so it never enters the map: it
   // would stay there uncorrected, smeared by a whole sweep's motion, for as long as the
   // vehicle stays within the map radius.
   const bool motion_known = !config_.odometry.deskew || frames_ > 0;
-  if (!m.enabled || !motion_known || !map_.wants_keyframe(pose)) return;
-  const MapQuery full = split_for_map(kept);
+  return config_.mapping.enabled && motion_known && map_.wants_keyframe(pose);
+}
+
+void SlamPipeline::add_keyframe(const MapQuery& full, const Eigen::Isometry3d& pose) {
+  const MappingOptions& m = config_.mapping;
   map_.add_keyframe(pose, voxel_filter(full.edges, m.corner_leaf),
                     voxel_filter(full.surfaces, m.surf_leaf),
                     voxel_filter(full.ground, m.surf_leaf));

@@ -35,9 +35,13 @@ class SlamPipeline {
  private:
   /// Scan-to-scan motion from the odometry's prior; the pose it gives with the map correction.
   void run_odometry(const Features& matched, FrameEstimate& estimate);
-  /// Scan-to-map refinement of estimate.pose (with de-skew, re-corrected at every association).
-  void refine_with_map(const Features& input, bool deskewing, FrameEstimate& estimate);
-  void add_keyframe_if_due(const Features& kept, const Eigen::Isometry3d& pose);
+  /// Scan-to-map refinement of estimate.pose: of `clouds` (the split of `input`), or with
+  /// de-skew of `input` re-corrected at every association.
+  void refine_with_map(const Features& input, const MapQuery& clouds, bool deskewing,
+                       FrameEstimate& estimate);
+  bool keyframe_due(const Eigen::Isometry3d& pose) const;
+  /// Adds the scan's map clouds, voxel filtered to the map's leaves, as a keyframe at pose.
+  void add_keyframe(const MapQuery& clouds, const Eigen::Isometry3d& pose);
 
   Config config_;
   TwoStepOdometry odometry_;
