@@ -52,7 +52,32 @@ class PoseCache {
 };
 
 /// direction x (T p - on_line): a 3-vector whose norm is the point-to-line distance; smooth at
-/// zero, unlike the distance itself.
+/// zero, unlike the distance itself. `jacobian` (3x6, row-major) may be null.
+inline void line_residual(const LineMatch& m, const PoseCache& pose, double* residual,
+                          double* jacobian) {
+  const Eigen::Vector3d& u = m.direction;
+  const Eigen::Vector3d q = pose.rotation * m.point + pose.translation;
+  Eigen::Map<Eigen::Vector3d> r(residual);
+  r = u.cross(q - m.on_line);
+  if (jacobian == nullptr) return;
+  Eigen::Map<Eigen::Matrix<double, 3, 6, Eigen::RowMajor>> j(jacobian);
+  for (int i = 0; i < 3; ++i) j.col(i) = u.cross(pose.d_rotation[i] * m.point);
+  for (int i = 0; i < 3; ++i) j.col(3 + i) = u.cross(Eigen::Vector3d::Unit(i));
+}
+
+/// Signed distance of T p from the plane, times the match's weight. `jacobian` (1x6) may be
+/// null.
+inline void plane_residual(const PlaneMatch& m, const PoseCache& pose, double* residual,
+                           double* jacobian) {
+  const Eigen::Vector3d& n = m.normal;
+  const Eigen::Vector3d q = pose.rotation * m.point + pose.translation;
+  residual[0] = m.weight * (n.dot(q) + m.offset);
+  if (jacobian == nullptr) return;
+  for (int i = 0; i < 3; ++i) jacobian[i] = m.weight * n.dot(pose.d_rotation[i] * m.point);
+  for (int i = 0; i < 3; ++i) jacobian[3 + i] = m.weight * n[i];
+}
+
+/// line_residual as a Ceres cost function.
 class PointToLineCost : public ceres::SizedCostFunction<3, 6> {
  public:
   PointToLineCost(const LineMatch& m, PoseCache& cache) : match_(m), cache_(cache) {}
@@ -60,15 +85,7 @@ class PointToLineCost : public ceres::SizedCostFunction<3, 6> {
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
     cache_.update(parameters[0]);
-    const Eigen::Vector3d& u = match_.direction;
-    const Eigen::Vector3d q = cache_.rotation * match_.point + cache_.translation;
-    Eigen::Map<Eigen::Vector3d> r(residuals);
-    r = u.cross(q - match_.on_line);
-    if (jacobians != nullptr && jacobians[0] != nullptr) {
-      Eigen::Map<Eigen::Matrix<double, 3, 6, Eigen::RowMajor>> j(jacobians[0]);
-      for (int i = 0; i < 3; ++i) j.col(i) = u.cross(cache_.d_rotation[i] * match_.point);
-      for (int i = 0; i < 3; ++i) j.col(3 + i) = u.cross(Eigen::Vector3d::Unit(i));
-    }
+    line_residual(match_, cache_, residuals, jacobians != nullptr ? jacobians[0] : nullptr);
     return true;
   }
 
@@ -77,7 +94,7 @@ class PointToLineCost : public ceres::SizedCostFunction<3, 6> {
   PoseCache& cache_;
 };
 
-/// Signed distance of T p from the plane, times the match's weight.
+/// plane_residual as a Ceres cost function.
 class PointToPlaneCost : public ceres::SizedCostFunction<1, 6> {
  public:
   PointToPlaneCost(const PlaneMatch& m, PoseCache& cache) : match_(m), cache_(cache) {}
@@ -85,15 +102,7 @@ class PointToPlaneCost : public ceres::SizedCostFunction<1, 6> {
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
     cache_.update(parameters[0]);
-    const Eigen::Vector3d& n = match_.normal;
-    const Eigen::Vector3d q = cache_.rotation * match_.point + cache_.translation;
-    residuals[0] = match_.weight * (n.dot(q) + match_.offset);
-    if (jacobians != nullptr && jacobians[0] != nullptr) {
-      for (int i = 0; i < 3; ++i) {
-        jacobians[0][i] = match_.weight * n.dot(cache_.d_rotation[i] * match_.point);
-      }
-      for (int i = 0; i < 3; ++i) jacobians[0][3 + i] = match_.weight * n[i];
-    }
+    plane_residual(match_, cache_, residuals, jacobians != nullptr ? jacobians[0] : nullptr);
     return true;
   }
 

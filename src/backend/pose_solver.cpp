@@ -9,6 +9,7 @@
 #include "cost_functors.h"
 #include "lidar_slam/backend/degeneracy.h"
 #include "lidar_slam/common/error.h"
+#include "normal_equations_solver.h"
 
 namespace lidar_slam {
 namespace {
@@ -51,15 +52,12 @@ Eigen::MatrixXd normal_matrix(ceres::Problem& problem, const std::vector<int>& f
   return jtj;
 }
 
-}  // namespace
-
-PoseSolveResult solve_pose(const Pose6& start, const std::vector<LineMatch>& lines,
-                           const std::vector<PlaneMatch>& planes, const PoseSolveOptions& options) {
-  PoseSolveResult result;
-  result.pose = start;
-  if (lines.empty() && planes.empty()) return result;
-
-  Pose6 x = start;
+/// Ceres' solution before the degeneracy projection, and J^T J there.
+NormalEquationsSolution minimise_with_ceres(const Pose6& start, const std::vector<LineMatch>& lines,
+                                            const std::vector<PlaneMatch>& planes,
+                                            const PoseSolveOptions& options) {
+  NormalEquationsSolution out;
+  out.pose = start;
   std::unique_ptr<ceres::LossFunction> loss =
       make_loss(options.robust_loss, options.robust_loss_scale);
   ceres::Problem::Options problem_options;
@@ -74,9 +72,9 @@ PoseSolveResult solve_pose(const Pose6& start, const std::vector<LineMatch>& lin
   std::deque<PointToPlaneCost> plane_costs;
   for (const PlaneMatch& m : planes) plane_costs.emplace_back(m, cache);
   ceres::Problem problem(problem_options);
-  problem.AddParameterBlock(x.data(), 6);
-  for (PointToLineCost& c : line_costs) problem.AddResidualBlock(&c, loss.get(), x.data());
-  for (PointToPlaneCost& c : plane_costs) problem.AddResidualBlock(&c, loss.get(), x.data());
+  problem.AddParameterBlock(out.pose.data(), 6);
+  for (PointToLineCost& c : line_costs) problem.AddResidualBlock(&c, loss.get(), out.pose.data());
+  for (PointToPlaneCost& c : plane_costs) problem.AddResidualBlock(&c, loss.get(), out.pose.data());
   std::vector<int> fixed;
   for (int i = 0; i < 6; ++i) {
     if (std::find(options.free_parameters.begin(), options.free_parameters.end(), i) ==
@@ -84,7 +82,7 @@ PoseSolveResult solve_pose(const Pose6& start, const std::vector<LineMatch>& lin
       fixed.push_back(i);
     }
   }
-  if (!fixed.empty()) problem.SetManifold(x.data(), new ceres::SubsetManifold(6, fixed));
+  if (!fixed.empty()) problem.SetManifold(out.pose.data(), new ceres::SubsetManifold(6, fixed));
 
   ceres::Solver::Options solver_options;
   solver_options.linear_solver_type = ceres::DENSE_QR;
@@ -94,19 +92,36 @@ PoseSolveResult solve_pose(const Pose6& start, const std::vector<LineMatch>& lin
   solver_options.minimizer_progress_to_stdout = false;
   ceres::Solver::Summary summary;
   ceres::Solve(solver_options, &problem, &summary);
-  if (!x.allFinite()) {
+  if (out.pose.allFinite()) out.normal_matrix = normal_matrix(problem, options.free_parameters);
+  return out;
+}
+
+}  // namespace
+
+PoseSolveResult solve_pose(const Pose6& start, const std::vector<LineMatch>& lines,
+                           const std::vector<PlaneMatch>& planes, const PoseSolveOptions& options) {
+  PoseSolveResult result;
+  result.pose = start;
+  if (lines.empty() && planes.empty()) return result;
+  if (options.solver != "ceres" && options.solver != "normal_equations") {
+    throw Error(ErrorKind::kInput,
+                "unknown pose solver '" + options.solver + "' (ceres | normal_equations)");
+  }
+  const NormalEquationsSolution solved =
+      options.solver == "ceres" ? minimise_with_ceres(start, lines, planes, options)
+                                : minimise_on_normal_equations(start, lines, planes, options);
+  if (!solved.pose.allFinite()) {
     result.finite = false;
     return result;
   }
-
-  const DegeneracyCheck check = check_degeneracy(normal_matrix(problem, options.free_parameters),
-                                                 options.degeneracy_eigenvalue);
+  const DegeneracyCheck check =
+      check_degeneracy(solved.normal_matrix, options.degeneracy_eigenvalue);
   result.weak_directions = check.weak_directions;
   const auto n = static_cast<Eigen::Index>(options.free_parameters.size());
   Eigen::VectorXd delta(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const int p = options.free_parameters[static_cast<std::size_t>(i)];
-    delta[i] = x[p] - start[p];
+    delta[i] = solved.pose[p] - start[p];
   }
   delta = check.projection * delta;
   for (Eigen::Index i = 0; i < n; ++i) {

@@ -53,6 +53,7 @@ ScanToMapResult refine_against_map(const Eigen::Isometry3d& predicted, const Que
   solve.robust_loss = mapping.robust_loss;
   solve.robust_loss_scale = mapping.robust_loss_scale;
   solve.degeneracy_eigenvalue = mapping.degeneracy_eigenvalue;
+  solve.solver = mapping.solver;
   MapMatchOptions edge_match;
   edge_match.max_line_distance = mapping.max_line_distance;
   const MapMatchOptions surface_match = surface_matching(mapping);

@@ -48,6 +48,7 @@ StepOutcome run_step(const Pose6& start, const std::vector<int>& free,
   solve.max_iterations = options.reassociate_every;
   solve.robust_loss = options.robust_loss;
   solve.robust_loss_scale = options.robust_loss_scale;
+  solve.solver = options.solver;
   solve.degeneracy_eigenvalue = options.degeneracy_eigenvalue;
   const int rounds =
       (options.max_iterations + options.reassociate_every - 1) / options.reassociate_every;

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "lidar_slam/common/error.h"
@@ -107,6 +108,12 @@ void validate_config(const Config& c, const std::string& name) {
   }
   if (!losses.count(c.odometry.robust_loss)) {
     fail("odometry.robust_loss '" + c.odometry.robust_loss + "' is not one of none, huber, cauchy");
+  }
+  for (const auto& [key, solver] :
+       {std::pair{"mapping", c.mapping.solver}, std::pair{"odometry", c.odometry.solver}}) {
+    if (solver != "ceres" && solver != "normal_equations") {
+      fail(std::string(key) + ".solver '" + solver + "' is not one of ceres, normal_equations");
+    }
   }
   const std::set<std::string> aligns{"auto", "origin", "first-metres", "se3", "sim3"};
   if (!aligns.count(c.eval.align)) {

@@ -81,6 +81,9 @@ TEST(Config, CrossFieldChecks) {
   parse_error("ground:\n  method: magic\n");
   parse_error("sensor:\n  min_range: 50\n  max_range: 10\n");
   parse_error("eval:\n  align: best\n");
+  EXPECT_NE(std::string(parse_error("mapping:\n  solver: gauss\n").what()).find("mapping.solver"),
+            std::string::npos);
+  parse_error("odometry:\n  solver: lm\n");
 }
 
 TEST(Config, SyntaxErrorHasLine) {

@@ -1,6 +1,8 @@
 #pragma once
-// One Ceres solve of a pose (Pose6) against line and plane matches, with a subset of the six
-// parameters held constant and weak directions projected out.
+// One solve of a pose (Pose6) against line and plane matches, with a subset of the six
+// parameters held constant and weak directions projected out. Two minimisers of the same
+// robust cost: Ceres' Levenberg-Marquardt, and the same iteration on the 6x6 normal equations
+// (normal_equations_solver.h), several times faster on a few thousand residuals.
 #include <string>
 #include <vector>
 
@@ -15,6 +17,7 @@ struct PoseSolveOptions {
   std::string robust_loss = "huber";  ///< none | huber | cauchy
   double robust_loss_scale = 0.1;
   double degeneracy_eigenvalue = 10.0;
+  std::string solver = "ceres";  ///< ceres | normal_equations
 };
 
 struct PoseSolveResult {

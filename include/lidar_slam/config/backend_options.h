@@ -16,6 +16,10 @@ struct OdometryOptions {
   bool deskew = false;                  ///< constant-velocity de-skew (off for KITTI, pre-deskewed)
   std::string robust_loss = "huber";    ///< none | huber | cauchy
   double robust_loss_scale = 0.1;       ///< metres
+  /// Minimiser of each step: normal_equations (the default), Ceres' Levenberg-Marquardt
+  /// written on the 6x6 normal equations, which takes the same steps (test_pose_solver) at
+  /// about half the odometry's time; or ceres itself.
+  std::string solver = "normal_equations";
 };
 
 template <class V>
@@ -29,19 +33,20 @@ void visit(V& v, OdometryOptions& o) {
   v.field("deskew", o.deskew, "constant-velocity de-skew");
   v.field("robust_loss", o.robust_loss, "none | huber | cauchy");
   v.field("robust_loss_scale", o.robust_loss_scale, "metres", 0.0, 100.0);
+  v.field("solver", o.solver, "ceres | normal_equations");
 }
 
 struct MappingOptions {
   bool enabled = true;
-  int every_n_frames = 1;          ///< scan-to-map cadence (LeGO: about 3 at 10 Hz)
+  int every_n_frames = 1;  ///< scan-to-map cadence (LeGO: about 3 at 10 Hz)
   /// Metres between keyframes. LeGO takes 0.3; 0.6 (a keyframe every frame or two at
   /// off-road speeds) drifts less on the simulated drives and updates the map less often
   /// (offroad_atv, 1000 frames: 0.50 % against 0.79 %, 153 against 145 frames/s).
   double keyframe_distance = 0.6;
-  double keyframe_radius = 50.0;   ///< metres, local map from keyframes within this
-  int max_keyframes = 50;          ///< bound on local-map keyframes
-  double corner_leaf = 0.2;        ///< metres
-  double surf_leaf = 0.4;          ///< metres
+  double keyframe_radius = 50.0;  ///< metres, local map from keyframes within this
+  int max_keyframes = 50;         ///< bound on local-map keyframes
+  double corner_leaf = 0.2;       ///< metres
+  double surf_leaf = 0.4;         ///< metres
   /// Leaves of the current scan's clouds matched against the map. Coarser than the map's:
   /// the map keeps detail, the scan only needs enough well-spread residuals, and matching
   /// cost grows with their number (HDL-64E gives ~17k less-flat points a sweep).
@@ -76,6 +81,10 @@ struct MappingOptions {
   int reassociate_every = 2;  ///< LM iterations between map correspondence searches
   int min_residuals = 50;
   double degeneracy_eigenvalue = 100.0;
+  /// Minimiser of each association: normal_equations (the default: the same
+  /// Levenberg-Marquardt steps as Ceres, several times faster on a few thousand residuals;
+  /// bench_pose_solver) or ceres.
+  std::string solver = "normal_equations";
 };
 
 template <class V>
@@ -102,6 +111,7 @@ void visit(V& v, MappingOptions& o) {
           1000.0);
   v.field("min_residuals", o.min_residuals, "fewer residuals skip the update", 0.0, 1e6);
   v.field("degeneracy_eigenvalue", o.degeneracy_eigenvalue, "weak-direction threshold", 0.0, 1e9);
+  v.field("solver", o.solver, "ceres | normal_equations");
 }
 
 }  // namespace lidar_slam
