@@ -6,13 +6,6 @@
 namespace lidar_slam {
 namespace {
 
-Eigen::Vector3f transformed(const Pose6& pose, const Eigen::Vector3f& p) {
-  const double in[3] = {p.x(), p.y(), p.z()};
-  double out[3];
-  transform_point(pose.data(), in, out);
-  return {static_cast<float>(out[0]), static_cast<float>(out[1]), static_cast<float>(out[2])};
-}
-
 struct Neighbourhood {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   Eigen::Vector3d eigenvalues;   // ascending
@@ -96,59 +89,46 @@ std::vector<PlaneMatch> match_planes_scan(const FeatureCloud& flats, const Pose6
   return matches;
 }
 
-std::vector<LineMatch> match_edges_map(const std::vector<Eigen::Vector3f>& points,
-                                       const Pose6& pose, const VoxelNeighbours& map,
-                                       const MapMatchOptions& options) {
-  std::vector<LineMatch> matches;
-  matches.reserve(points.size());
-  std::vector<Eigen::Vector3f> near;
-  std::vector<float> sq;
-  for (const Eigen::Vector3f& p : points) {
-    const Eigen::Vector3f q = transformed(pose, p);
-    map.nearest(q, options.neighbours, near, sq);
-    if (static_cast<int>(near.size()) < options.neighbours || sq.back() >= options.max_sq_dist) {
-      continue;
-    }
-    const Neighbourhood n = analyse(near);
-    if (n.eigenvalues[2] <= options.line_ratio * n.eigenvalues[1]) continue;  // not a line
-    const Eigen::Vector3d direction = n.eigenvectors.col(2);
-    if (options.max_line_distance > 0.0 &&
-        (q.cast<double>() - n.centroid).cross(direction).norm() > options.max_line_distance) {
-      continue;
-    }
-    matches.push_back({p.cast<double>(), n.centroid, direction});
+std::optional<LineMatch> match_edge_map(const Eigen::Vector3f& point, const Eigen::Vector3f& world,
+                                        const VoxelNeighbours& map,
+                                        const MapMatchOptions& options) {
+  thread_local std::vector<Eigen::Vector3f> near;
+  thread_local std::vector<float> sq;
+  map.nearest(world, options.neighbours, near, sq);
+  if (static_cast<int>(near.size()) < options.neighbours || sq.back() >= options.max_sq_dist) {
+    return std::nullopt;
   }
-  return matches;
+  const Neighbourhood n = analyse(near);
+  if (n.eigenvalues[2] <= options.line_ratio * n.eigenvalues[1]) return std::nullopt;  // no line
+  const Eigen::Vector3d direction = n.eigenvectors.col(2);
+  if (options.max_line_distance > 0.0 &&
+      (world.cast<double>() - n.centroid).cross(direction).norm() > options.max_line_distance) {
+    return std::nullopt;
+  }
+  return LineMatch{point.cast<double>(), n.centroid, direction};
 }
 
-std::vector<PlaneMatch> match_planes_map(const std::vector<Eigen::Vector3f>& points,
-                                         const Pose6& pose, const VoxelNeighbours& map,
-                                         const MapMatchOptions& options) {
-  std::vector<PlaneMatch> matches;
-  matches.reserve(points.size());
-  std::vector<Eigen::Vector3f> near;
-  std::vector<float> sq;
-  for (const Eigen::Vector3f& p : points) {
-    map.nearest(transformed(pose, p), options.neighbours, near, sq);
-    if (static_cast<int>(near.size()) < options.neighbours || sq.back() >= options.max_sq_dist) {
-      continue;
-    }
-    // A PCA fit rather than LOAM's n.x = -1 least squares, which breaks down for planes that
-    // pass near the map origin.
-    const Neighbourhood n = analyse(near);
-    if (n.eigenvalues[1] < options.min_plane_spread * n.eigenvalues[2]) continue;  // a line
-    const Eigen::Vector3d normal = n.eigenvectors.col(0);
-    const double offset = -normal.dot(n.centroid);
-    bool planar = true;
-    for (const Eigen::Vector3f& m : near) {
-      if (std::abs(normal.dot(m.cast<double>()) + offset) > options.plane_tolerance) {
-        planar = false;
-        break;
-      }
-    }
-    if (planar) matches.push_back({p.cast<double>(), normal, offset});
+std::optional<PlaneMatch> match_plane_map(const Eigen::Vector3f& point,
+                                          const Eigen::Vector3f& world, const VoxelNeighbours& map,
+                                          const MapMatchOptions& options) {
+  thread_local std::vector<Eigen::Vector3f> near;
+  thread_local std::vector<float> sq;
+  map.nearest(world, options.neighbours, near, sq);
+  if (static_cast<int>(near.size()) < options.neighbours || sq.back() >= options.max_sq_dist) {
+    return std::nullopt;
   }
-  return matches;
+  // A PCA fit rather than LOAM's n.x = -1 least squares, which breaks down for planes that
+  // pass near the map origin.
+  const Neighbourhood n = analyse(near);
+  if (n.eigenvalues[1] < options.min_plane_spread * n.eigenvalues[2]) return std::nullopt;  // line
+  const Eigen::Vector3d normal = n.eigenvectors.col(0);
+  const double offset = -normal.dot(n.centroid);
+  for (const Eigen::Vector3f& m : near) {
+    if (std::abs(normal.dot(m.cast<double>()) + offset) > options.plane_tolerance) {
+      return std::nullopt;
+    }
+  }
+  return PlaneMatch{point.cast<double>(), normal, offset};
 }
 
 }  // namespace lidar_slam

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "lidar_slam/backend/cloud_matcher.h"
 #include "lidar_slam/backend/correspondences.h"
 #include "lidar_slam/backend/pose_solver.h"
 
@@ -61,14 +62,24 @@ ScanToMapResult refine_against_map(const Eigen::Isometry3d& predicted, const Que
   const int rounds =
       (mapping.max_iterations + mapping.reassociate_every - 1) / mapping.reassociate_every;
   Pose6 x = to_pose6(predicted);
+  const double reuse = mapping.reassociate_distance;
+  // Kept from frame to frame for their buffers only (see CloudMatcher::reset).
+  thread_local CloudMatcher<LineMatch> edges;
+  thread_local CloudMatcher<PlaneMatch> surfaces;
+  thread_local CloudMatcher<PlaneMatch> ground;
+  thread_local std::vector<PlaneMatch> planes;
+  edges.reset(match_edge_map, edge_match, reuse);
+  surfaces.reset(match_plane_map, surface_match, reuse);
+  ground.reset(match_plane_map, ground_match, reuse);
   for (int round = 0; round < rounds; ++round) {
     const MapQuery& scan = query_at(to_isometry(x));
-    const std::vector<LineMatch> lines = match_edges_map(scan.edges, x, map.edges(), edge_match);
-    std::vector<PlaneMatch> planes =
-        match_planes_map(scan.surfaces, x, map.surfaces(), surface_match);
-    std::vector<PlaneMatch> ground = match_planes_map(scan.ground, x, map.ground(), ground_match);
-    for (PlaneMatch& g : ground) g.weight = mapping.ground_weight;
-    planes.insert(planes.end(), ground.begin(), ground.end());
+    const std::vector<LineMatch>& lines = edges.match(scan.edges, x, map.edges());
+    planes = surfaces.match(scan.surfaces, x, map.surfaces());
+    const std::size_t first_ground = planes.size();
+    const std::vector<PlaneMatch>& ground_planes = ground.match(scan.ground, x, map.ground());
+    planes.insert(planes.end(), ground_planes.begin(), ground_planes.end());
+    for (std::size_t i = first_ground; i < planes.size(); ++i)
+      planes[i].weight = mapping.ground_weight;
     if (static_cast<int>(lines.size() + planes.size()) < mapping.min_residuals) break;
     const PoseSolveResult r = solve_pose(x, lines, planes, solve);
     if (!r.finite) break;

@@ -1,13 +1,16 @@
 #pragma once
 // Reading results folders in the integration tests: bytes, the files of a folder, and JSON
 // without the fields that are measured rather than computed (they differ between runs).
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace lidar_slam::testing {
 
@@ -58,6 +61,33 @@ inline nlohmann::json without_timing(nlohmann::json j) {
     for (auto& item : j) item = without_timing(item);
   }
   return j;
+}
+
+/// A drift table (table.csv, or table.md with its | separators) without its measured hz
+/// column; other text comes back as it was.
+inline std::string without_hz_column(const std::string& table) {
+  const char separator = table.rfind('|', 0) == 0 ? '|' : ',';
+  std::istringstream in(table);
+  std::string line;
+  std::ostringstream out;
+  std::ptrdiff_t hz = -1;  // index of the Hz cell, found in the header
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::string cell;
+    std::istringstream row(line);
+    while (std::getline(row, cell, separator)) cells.push_back(cell);
+    if (hz < 0) {
+      const auto found = std::find_if(cells.begin(), cells.end(), [](const std::string& c) {
+        return c == "Hz" || c == " Hz " || c == "hz";
+      });
+      if (found != cells.end()) hz = found - cells.begin();
+    }
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      if (static_cast<std::ptrdiff_t>(i) != hz) out << cells[i] << separator;
+    }
+    out << "\n";
+  }
+  return out.str();
 }
 
 }  // namespace lidar_slam::testing

@@ -29,6 +29,7 @@ using testing::bytes;
 using testing::ChildOptions;
 using testing::CliProcess;
 using testing::files_under;
+using testing::without_hz_column;
 using testing::without_timing;
 
 const std::string kConfig = std::string(LIDAR_SLAM_SOURCE_DIR) + "/configs/vlp16.yaml";
@@ -75,6 +76,11 @@ std::vector<rlim_t> limits_failing_each_file(const std::map<std::string, fs::pat
 
 // `file` (left by the failed command) against `good` (the same file of the successful run).
 void expect_whole(const std::string& name, const fs::path& file, const fs::path& good) {
+  if (fs::path(name).filename() == "table.csv" || fs::path(name).filename() == "table.md") {
+    EXPECT_EQ(without_hz_column(bytes(file)), without_hz_column(bytes(good)))
+        << name << " differs from the successful run's";
+    return;
+  }
   if (fs::path(name).extension() != ".json") {
     EXPECT_TRUE(bytes(file) == bytes(good)) << name << " differs from the successful run's";
     return;

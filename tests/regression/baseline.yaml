@@ -4,28 +4,33 @@
 # legitimate numeric changes (compiler, platform, small algorithm changes): about 35 % of the
 # value, at least 0.25 percentage points, rounded up to 0.05.
 #
-# Measured 2026-12-13 after the mapping default keyframe_distance changed from 0.3 to 0.6 m
-# (KITTI's config sets its own 1.0 m; its entries are unchanged) with
+# Measured 2026-12-13 (second session of the day) after scan-to-map matching began to keep the
+# match of a point that moved less than 1 cm between associations
+# (mapping.reassociate_distance) with
 #   tests/regression/run_gate.sh BUILD
 # demo: full 150 frames, offroad_atv: first 200 frames, both against the simulator's
 # ground-truth poses (alignment origin); kitti_2011_09_26_drive_0005: 154 frames against the
 # OXTS reference eval.reference = ins (configs/hdl64e_kitti.yaml), IMU-to-LiDAR calib applied,
 # alignment origin. Distances: demo 22.358 m, offroad_atv 118.228 m, kitti 71.357 m.
-# Before that change (f470061): demo 0.096/0.147/0.186, offroad_atv 0.453/0.569/2.537.
+# Before that change (the normal-equations solver in between changed no trajectory):
+# demo 0.089/0.100/0.111, offroad_atv 0.330/0.508/1.702, kitti 0.656/0.577/0.590. gpf on
+# offroad_atv moves most with any small change (2.54 -> 1.70 -> 2.25 %): its ground on the
+# tilted mount over rolling terrain is poor (recall 0.25, docs/ALGORITHMS.md), so its
+# tolerance is wider.
+# Before keyframe_distance went from 0.3 to 0.6 m (f470061): demo 0.096/0.147/0.186,
+# offroad_atv 0.453/0.569/2.537.
 # Earlier baseline (before the scan-to-map changes of 09d024e/acba7b2): demo 0.774/0.721/0.615,
-# offroad_atv 1.024/1.137/1.588, kitti 0.753/0.776/0.759 (lego/refined/gpf). gpf on offroad_atv
-# got worse (1.59 -> 2.54 %): its ground on the tilted mount over rolling terrain is poor (recall
-# 0.25, docs/ALGORITHMS.md) and the map now leans on ground planes; every other entry improved.
+# offroad_atv 1.024/1.137/1.588, kitti 0.753/0.776/0.759 (lego/refined/gpf).
 sequences:
   demo:
-    lego: {drift_pct: 0.089, tolerance_pct: 0.25}
-    refined: {drift_pct: 0.100, tolerance_pct: 0.25}
-    gpf: {drift_pct: 0.111, tolerance_pct: 0.25}
+    lego: {drift_pct: 0.072, tolerance_pct: 0.25}
+    refined: {drift_pct: 0.083, tolerance_pct: 0.25}
+    gpf: {drift_pct: 0.102, tolerance_pct: 0.25}
   offroad_atv:
-    lego: {drift_pct: 0.330, tolerance_pct: 0.25}
-    refined: {drift_pct: 0.508, tolerance_pct: 0.25}
-    gpf: {drift_pct: 1.702, tolerance_pct: 0.60}
+    lego: {drift_pct: 0.297, tolerance_pct: 0.25}
+    refined: {drift_pct: 0.516, tolerance_pct: 0.25}
+    gpf: {drift_pct: 2.247, tolerance_pct: 0.80}
   kitti_2011_09_26_drive_0005:
-    lego: {drift_pct: 0.656, tolerance_pct: 0.25}
-    refined: {drift_pct: 0.577, tolerance_pct: 0.25}
-    gpf: {drift_pct: 0.590, tolerance_pct: 0.25}
+    lego: {drift_pct: 0.671, tolerance_pct: 0.25}
+    refined: {drift_pct: 0.586, tolerance_pct: 0.25}
+    gpf: {drift_pct: 0.574, tolerance_pct: 0.25}

@@ -1,6 +1,7 @@
 #pragma once
 // Point-to-line and point-to-plane correspondences, the residuals of odometry and mapping.
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "lidar_slam/backend/feature_index.h"
@@ -59,13 +60,13 @@ struct MapMatchOptions {
   double max_line_distance = 0.0;
 };
 
-/// LOAM scan-to-map edges: k-NN in the map, accepted when they form a line.
-std::vector<LineMatch> match_edges_map(const std::vector<Eigen::Vector3f>& points,
-                                       const Pose6& pose, const VoxelNeighbours& map,
-                                       const MapMatchOptions& options);
-/// LOAM scan-to-map planes: k-NN in the map, accepted when they fit a plane.
-std::vector<PlaneMatch> match_planes_map(const std::vector<Eigen::Vector3f>& points,
-                                         const Pose6& pose, const VoxelNeighbours& map,
-                                         const MapMatchOptions& options);
+/// LOAM scan-to-map edge of the scan point `point` (vehicle frame), placed at `world` by the
+/// current estimate: its k nearest map points, accepted when they form a line.
+std::optional<LineMatch> match_edge_map(const Eigen::Vector3f& point, const Eigen::Vector3f& world,
+                                        const VoxelNeighbours& map, const MapMatchOptions& options);
+/// LOAM scan-to-map plane of `point`, the same way: accepted when its neighbours fit a plane.
+std::optional<PlaneMatch> match_plane_map(const Eigen::Vector3f& point,
+                                          const Eigen::Vector3f& world, const VoxelNeighbours& map,
+                                          const MapMatchOptions& options);
 
 }  // namespace lidar_slam

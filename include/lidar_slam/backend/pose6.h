@@ -26,6 +26,14 @@ void transform_point(const T* x, const T* p, T* q) {
   q[2] = -sp * p[0] + cp * sr * p[1] + cp * cr * p[2] + x[5];
 }
 
+/// transform_point for a float point, computed in double.
+inline Eigen::Vector3f transformed(const Pose6& x, const Eigen::Vector3f& p) {
+  const double in[3] = {p.x(), p.y(), p.z()};
+  double out[3];
+  transform_point(x.data(), in, out);
+  return {static_cast<float>(out[0]), static_cast<float>(out[1]), static_cast<float>(out[2])};
+}
+
 Eigen::Isometry3d to_isometry(const Pose6& x);
 Pose6 to_pose6(const Eigen::Isometry3d& pose);
 /// True when every entry of the pose is finite.
