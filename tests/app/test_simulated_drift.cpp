@@ -131,6 +131,36 @@ double step(const Position& a, const Position& b) {
                    (a.z - b.z) * (a.z - b.z));
 }
 
+/// The sequence's config with both solves on Ceres instead of the normal-equations solver.
+fs::path config_with_ceres(const fs::path& sequence) {
+  std::ifstream in(sequence / "config.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  int replaced = 0;
+  for (std::size_t at = 0;
+       (at = text.find("solver: \"normal_equations\"", at)) != std::string::npos; ++replaced) {
+    text.replace(at, 26, "solver: \"ceres\"");
+  }
+  EXPECT_EQ(replaced, 2) << "odometry.solver and mapping.solver";
+  const fs::path out = work_dir() / (sequence.filename().string() + "_ceres.yaml");
+  std::ofstream(out) << text;
+  return out;
+}
+
+// The hand-written minimiser takes Ceres' steps (tests/backend/test_pose_solver.cpp); over a
+// whole run the two give the same trajectory (measured: within 4e-13 m on four sequences).
+// Ceres stays the reference this pins the default to.
+TEST(SolverChoice, CeresAndNormalEquationsGiveTheSameTrajectory) {
+  const fs::path seq = simulate("demo", 60);
+  const std::vector<Position> fast = read_tum_positions(run(seq, "refined") / "trajectory.tum");
+  const std::vector<Position> ceres =
+      read_tum_positions(run(seq, "refined", config_with_ceres(seq), "_ceres") / "trajectory.tum");
+  ASSERT_EQ(fast.size(), 60U);
+  ASSERT_EQ(ceres.size(), fast.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < fast.size(); ++i) worst = std::max(worst, step(fast[i], ceres[i]));
+  EXPECT_LT(worst, 1e-6) << "metres between the two trajectories";
+}
+
 // Issue target: final drift under 1 % for refined. 200 frames: 34 m of campus (a ramp, turns,
 // buildings, trees) and 118 m of the off-road trail (rolling ground, tilted mount).
 // Measured 2026-12-13: campus_slopes 0.24 %, offroad_atv 0.57 %.
