@@ -72,6 +72,7 @@ FrameEstimate SlamPipeline::process(const Features& input) {
   }
   run_odometry(deskewing ? corrected : input, estimate);
   estimate.odometry_ms = ms_since(start);
+  if (first_sweep_) add_first_sweep(estimate.pose);
 
   start = std::chrono::steady_clock::now();
   const MappingOptions& m = config_.mapping;
@@ -101,7 +102,9 @@ FrameEstimate SlamPipeline::process(const Features& input) {
     deskew(corrected, motion);
   }
   const Features& kept = deskewing ? corrected : input;
-  if (keyframe_due(estimate.pose)) {
+  if (m.enabled && config_.odometry.deskew && frames_ == 0) {
+    first_sweep_ = input;
+  } else if (keyframe_due(estimate.pose)) {
     add_keyframe(deskewing ? split_for_map(kept) : clouds, estimate.pose);
   }
   estimate.mapping_ms = ms_since(start);
@@ -160,11 +163,19 @@ void SlamPipeline::refine_with_map(const Features& input, const MapQuery& clouds
 }
 
 bool SlamPipeline::keyframe_due(const Eigen::Isometry3d& pose) const {
-  // With de-skew on, the first sweep's motion is unknown, so it never enters the map: it
-  // would stay there uncorrected, smeared by a whole sweep's motion, for as long as the
-  // vehicle stays within the map radius.
-  const bool motion_known = !config_.odometry.deskew || frames_ > 0;
-  return config_.mapping.enabled && motion_known && map_.wants_keyframe(pose);
+  return config_.mapping.enabled && map_.wants_keyframe(pose);
+}
+
+void SlamPipeline::add_first_sweep(const Eigen::Isometry3d& second_pose) {
+  // The first sweep's own motion is unknown when it arrives, so with de-skew it waits for the
+  // second frame's odometry and enters the map corrected with that step (constant velocity).
+  // Leaving it out instead made the second frame, posed by scan-to-scan odometry alone, the
+  // map's anchor: its pitch error (0.11 deg on the distorted demo) tilted the whole map, and
+  // the trajectory sank 0.4 mm a frame. The first pose is exact by definition.
+  Features corrected = *first_sweep_;
+  first_sweep_.reset();
+  deskew(corrected, last_pose_.inverse() * second_pose);
+  add_keyframe(split_for_map(corrected), last_pose_);
 }
 
 void SlamPipeline::add_keyframe(const MapQuery& full, const Eigen::Isometry3d& pose) {

@@ -15,19 +15,6 @@ namespace lidar_slam {
 
 namespace detail {
 
-void add_return(Scan& scan, const Point& p) {
-  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) ||
-      !std::isfinite(p.intensity)) {
-    ++scan.dropped_nonfinite;
-    return;
-  }
-  if (p.x == 0.F && p.y == 0.F && p.z == 0.F) {
-    ++scan.dropped_origin;
-    return;
-  }
-  scan.points.push_back(p);
-}
-
 std::uint64_t file_size_or_throw(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;

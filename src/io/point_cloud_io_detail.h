@@ -1,5 +1,6 @@
 #pragma once
 // Internals shared by the .bin and PCD readers and writers; not part of the public interface.
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -9,8 +10,19 @@ namespace lidar_slam::detail {
 
 /// Appends p to scan.points unless it is not a return: non-finite coordinates or intensity
 /// (counted in dropped_nonfinite) or exactly the origin (counted in dropped_origin; converters
-/// write such points for missing returns).
-void add_return(Scan& scan, const Point& p);
+/// write such points for missing returns). Inline: it runs once per point of every scan.
+inline void add_return(Scan& scan, const Point& p) {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) ||
+      !std::isfinite(p.intensity)) {
+    ++scan.dropped_nonfinite;
+    return;
+  }
+  if (p.x == 0.F && p.y == 0.F && p.z == 0.F) {
+    ++scan.dropped_origin;
+    return;
+  }
+  scan.points.push_back(p);
+}
 
 /// 64 times the densest sweep of common LiDARs (128 beams x 2048 columns = 0.26 M points):
 /// beyond this a file is corrupt or not a single scan, and no buffer may be sized from it.

@@ -204,7 +204,11 @@ TEST(DistortedSweeps, DeskewMakesTheLocalMotionMoreAccurateOnTheDemoDrive) {
   const DeskewComparison c = compare_deskew("demo");
   EXPECT_LT(c.rpe_with, 0.5 * c.rpe_without);
   EXPECT_LT(c.with["rpe"]["rmse_m"].get<double>(), 0.5 * c.without["rpe"]["rmse_m"].get<double>());
-  EXPECT_LT(c.with["drift_pct"].get<double>(), 1.0);
+  // The whole trajectory too (measured: ATE 0.018 m with de-skew, 0.066 m without). While
+  // the first sweep stayed out of the map, the second frame's odometry-only pitch error
+  // (0.11 deg) tilted the map and the trajectory sank: ATE 0.054 m, drift 0.35 %.
+  EXPECT_LT(c.with["ate_rmse_m"].get<double>(), 0.5 * c.without["ate_rmse_m"].get<double>());
+  EXPECT_LT(c.with["drift_pct"].get<double>(), 0.25);
 }
 
 TEST(DistortedSweeps, DeskewNeverDivergesOnTheOffroadTrail) {

@@ -86,6 +86,15 @@ TEST(Config, CrossFieldChecks) {
   parse_error("odometry:\n  solver: lm\n");
 }
 
+TEST(Config, KeyGivenTwiceNamesBothLines) {
+  const Error e = parse_error("mapping:\n  surf_leaf: 0.4\n  corner_leaf: 0.2\n  surf_leaf: 0.8\n");
+  EXPECT_EQ(e.where().line, 4);
+  EXPECT_NE(std::string(e.what()).find("mapping.surf_leaf"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("first at line 2"), std::string::npos) << e.what();
+  const Error top = parse_error("sensor:\n  rows: 16\nsensor:\n  rows: 32\n");
+  EXPECT_EQ(top.where().line, 3);
+}
+
 TEST(Config, SyntaxErrorHasLine) {
   const Error e = parse_error("sensor:\n  rows: [1, 2\n");
   EXPECT_GE(e.where().line, 2);
@@ -120,9 +129,9 @@ TEST(Config, ShippedConfigsLoad) {
     EXPECT_GT(c.sensor.rows, 0) << path;
     EXPECT_EQ(parse_config(dump_config(c), "dump").sensor.rows, c.sensor.rows);
   }
-  EXPECT_EQ(load_config(std::string(LIDAR_SLAM_SOURCE_DIR) + "/configs/hdl64e_kitti.yaml")
-                .sensor.rows,
-            64);
+  EXPECT_EQ(
+      load_config(std::string(LIDAR_SLAM_SOURCE_DIR) + "/configs/hdl64e_kitti.yaml").sensor.rows,
+      64);
 }
 
 TEST(Config, MissingFileIsInputError) {

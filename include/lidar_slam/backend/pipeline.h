@@ -3,6 +3,7 @@
 // and the odometry between map updates composed with the latest map correction, so every
 // frame gets a pose T_world_vehicle (first frame = world origin).
 #include <Eigen/Geometry>
+#include <optional>
 #include <vector>
 
 #include "lidar_slam/backend/local_map.h"
@@ -42,6 +43,9 @@ class SlamPipeline {
   bool keyframe_due(const Eigen::Isometry3d& pose) const;
   /// Adds the scan's map clouds, voxel filtered to the map's leaves, as a keyframe at pose.
   void add_keyframe(const MapQuery& clouds, const Eigen::Isometry3d& pose);
+  /// With de-skew, the first sweep enters the map once the second frame's odometry gives its
+  /// motion (see process()).
+  void add_first_sweep(const Eigen::Isometry3d& second_pose);
 
   Config config_;
   TwoStepOdometry odometry_;
@@ -52,6 +56,7 @@ class SlamPipeline {
   Eigen::Isometry3d odom_pose_ = Eigen::Isometry3d::Identity();    ///< odometry only
   Eigen::Isometry3d correction_ = Eigen::Isometry3d::Identity();   ///< map * odom^-1
   Eigen::Isometry3d last_pose_ = Eigen::Isometry3d::Identity();
+  std::optional<Features> first_sweep_;  ///< with de-skew, until its motion is known
 };
 
 }  // namespace lidar_slam

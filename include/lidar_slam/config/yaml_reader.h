@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdint>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -92,12 +93,20 @@ class YamlReader {
     }
   }
 
+  /// Also rejects a key given twice: YAML forbids it, yet the parser keeps one of the values
+  /// silently, so an edited copy of a resolved config would run with the old value.
   void reject_unknown() const {
+    std::map<std::string, std::int64_t> first_line;
     for (const auto& kv : map_) {
       // A flow map or list used as a key ("{a: 1}: 2") has no name to compare or print.
       if (!kv.first.IsScalar()) fail(kv.first, "keys in '" + prefix_ + "' must be plain names");
       const std::string key = kv.first.as<std::string>();
       if (!seen_.count(key)) fail(kv.first, "unknown key '" + prefix_ + key + "'");
+      const auto [earlier, first] = first_line.emplace(key, line_of(kv.first));
+      if (!first) {
+        fail(kv.first, "key '" + prefix_ + key + "' is given twice (first at line " +
+                           std::to_string(earlier->second) + ")");
+      }
     }
   }
 
