@@ -30,6 +30,20 @@ Neighbourhood analyse(const std::vector<Eigen::Vector3f>& points) {
   return n;
 }
 
+/// The k map neighbours of `world` when all k lie within the gate, else null. The buffer is
+/// reused from call to call (one per thread).
+const std::vector<Eigen::Vector3f>* full_neighbourhood(const Eigen::Vector3f& world,
+                                                       const VoxelNeighbours& map,
+                                                       const MapMatchOptions& options) {
+  thread_local std::vector<Eigen::Vector3f> near;
+  thread_local std::vector<float> sq;
+  map.nearest(world, options.neighbours, near, sq);
+  if (static_cast<int>(near.size()) < options.neighbours || sq.back() >= options.max_sq_dist) {
+    return nullptr;
+  }
+  return &near;
+}
+
 }  // namespace
 
 std::vector<LineMatch> match_edges_scan(const FeatureCloud& edges, const Pose6& guess,
@@ -92,13 +106,9 @@ std::vector<PlaneMatch> match_planes_scan(const FeatureCloud& flats, const Pose6
 std::optional<LineMatch> match_edge_map(const Eigen::Vector3f& point, const Eigen::Vector3f& world,
                                         const VoxelNeighbours& map,
                                         const MapMatchOptions& options) {
-  thread_local std::vector<Eigen::Vector3f> near;
-  thread_local std::vector<float> sq;
-  map.nearest(world, options.neighbours, near, sq);
-  if (static_cast<int>(near.size()) < options.neighbours || sq.back() >= options.max_sq_dist) {
-    return std::nullopt;
-  }
-  const Neighbourhood n = analyse(near);
+  const std::vector<Eigen::Vector3f>* near = full_neighbourhood(world, map, options);
+  if (near == nullptr) return std::nullopt;
+  const Neighbourhood n = analyse(*near);
   if (n.eigenvalues[2] <= options.line_ratio * n.eigenvalues[1]) return std::nullopt;  // no line
   const Eigen::Vector3d direction = n.eigenvectors.col(2);
   if (options.max_line_distance > 0.0 &&
@@ -111,19 +121,15 @@ std::optional<LineMatch> match_edge_map(const Eigen::Vector3f& point, const Eige
 std::optional<PlaneMatch> match_plane_map(const Eigen::Vector3f& point,
                                           const Eigen::Vector3f& world, const VoxelNeighbours& map,
                                           const MapMatchOptions& options) {
-  thread_local std::vector<Eigen::Vector3f> near;
-  thread_local std::vector<float> sq;
-  map.nearest(world, options.neighbours, near, sq);
-  if (static_cast<int>(near.size()) < options.neighbours || sq.back() >= options.max_sq_dist) {
-    return std::nullopt;
-  }
+  const std::vector<Eigen::Vector3f>* near = full_neighbourhood(world, map, options);
+  if (near == nullptr) return std::nullopt;
   // A PCA fit rather than LOAM's n.x = -1 least squares, which breaks down for planes that
   // pass near the map origin.
-  const Neighbourhood n = analyse(near);
+  const Neighbourhood n = analyse(*near);
   if (n.eigenvalues[1] < options.min_plane_spread * n.eigenvalues[2]) return std::nullopt;  // line
   const Eigen::Vector3d normal = n.eigenvectors.col(0);
   const double offset = -normal.dot(n.centroid);
-  for (const Eigen::Vector3f& m : near) {
+  for (const Eigen::Vector3f& m : *near) {
     if (std::abs(normal.dot(m.cast<double>()) + offset) > options.plane_tolerance) {
       return std::nullopt;
     }
