@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <regex>
+#include <cstdio>
 
 namespace lidar_slam {
 namespace {
@@ -44,11 +44,14 @@ TEST(SvgPlot, EqualAspectKeepsMetresSquare) {
   PlotOptions o;
   o.equal_aspect = true;
   const std::string svg = render_svg_plot({s}, o);
-  const std::regex pts("points=\"([-0-9.]+),([-0-9.]+) ([-0-9.]+),([-0-9.]+)\"");
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(svg, m, pts));
-  const double dx = std::stod(m[3]) - std::stod(m[1]);
-  const double dy = std::stod(m[2]) - std::stod(m[4]);
+  // The polyline's two vertices, from points="x0,y0 x1,y1" (parsed by hand: std::regex
+  // trips a GCC false -Wmaybe-uninitialized in the sanitizer build).
+  const std::size_t at = svg.find("points=\"");
+  ASSERT_NE(at, std::string::npos);
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  ASSERT_EQ(std::sscanf(svg.c_str() + at, "points=\"%lf,%lf %lf,%lf\"", &x0, &y0, &x1, &y1), 4);
+  const double dx = x1 - x0;
+  const double dy = y0 - y1;
   EXPECT_NEAR(dx / 100.0, dy / 10.0, 0.05);
 }
 
