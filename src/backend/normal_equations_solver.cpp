@@ -128,13 +128,13 @@ Eigen::VectorXd restrict(const Vector6& v, const std::vector<int>& free) {
 
 }  // namespace
 
-NormalEquationsSolution minimise_on_normal_equations(const Pose6& start,
-                                                     const std::vector<LineMatch>& lines,
-                                                     const std::vector<PlaneMatch>& planes,
-                                                     const PoseSolveOptions& options) {
+MinimiserResult minimise_on_normal_equations(const Pose6& start,
+                                             const std::vector<LineMatch>& lines,
+                                             const std::vector<PlaneMatch>& planes,
+                                             const PoseSolveOptions& options) {
   const RobustLoss loss(options.robust_loss, options.robust_loss_scale);
   const std::vector<int>& free = options.free_parameters;
-  NormalEquationsSolution out;
+  MinimiserResult out;
   out.pose = start;
   Linearisation at = linearise(start, lines, planes, loss);
   double radius = kInitialRadius;

@@ -11,15 +11,17 @@
 
 namespace lidar_slam {
 
-struct NormalEquationsSolution {
+/// What either minimiser of solve_pose (Ceres or this one) hands back for the degeneracy
+/// projection.
+struct MinimiserResult {
   Pose6 pose = Pose6::Zero();  ///< before the degeneracy projection
   /// sum of rho'(s) J^T J at `pose` over the free parameters (what Ceres' Evaluate gives).
   Eigen::MatrixXd normal_matrix;
 };
 
-NormalEquationsSolution minimise_on_normal_equations(const Pose6& start,
-                                                     const std::vector<LineMatch>& lines,
-                                                     const std::vector<PlaneMatch>& planes,
-                                                     const PoseSolveOptions& options);
+MinimiserResult minimise_on_normal_equations(const Pose6& start,
+                                             const std::vector<LineMatch>& lines,
+                                             const std::vector<PlaneMatch>& planes,
+                                             const PoseSolveOptions& options);
 
 }  // namespace lidar_slam

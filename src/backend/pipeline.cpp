@@ -1,6 +1,7 @@
 #include "lidar_slam/backend/pipeline.h"
 
 #include <chrono>
+#include <utility>
 
 #include "lidar_slam/backend/deskew.h"
 #include "lidar_slam/backend/voxel_filter.h"
@@ -172,7 +173,7 @@ void SlamPipeline::add_first_sweep(const Eigen::Isometry3d& second_pose) {
   // Leaving it out instead made the second frame, posed by scan-to-scan odometry alone, the
   // map's anchor: its pitch error (0.11 deg on the distorted demo) tilted the whole map, and
   // the trajectory sank 0.4 mm a frame. The first pose is exact by definition.
-  Features corrected = *first_sweep_;
+  Features corrected = std::move(*first_sweep_);
   first_sweep_.reset();
   deskew(corrected, last_pose_.inverse() * second_pose);
   add_keyframe(split_for_map(corrected), last_pose_);

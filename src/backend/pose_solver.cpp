@@ -53,10 +53,10 @@ Eigen::MatrixXd normal_matrix(ceres::Problem& problem, const std::vector<int>& f
 }
 
 /// Ceres' solution before the degeneracy projection, and J^T J there.
-NormalEquationsSolution minimise_with_ceres(const Pose6& start, const std::vector<LineMatch>& lines,
-                                            const std::vector<PlaneMatch>& planes,
-                                            const PoseSolveOptions& options) {
-  NormalEquationsSolution out;
+MinimiserResult minimise_with_ceres(const Pose6& start, const std::vector<LineMatch>& lines,
+                                    const std::vector<PlaneMatch>& planes,
+                                    const PoseSolveOptions& options) {
+  MinimiserResult out;
   out.pose = start;
   std::unique_ptr<ceres::LossFunction> loss =
       make_loss(options.robust_loss, options.robust_loss_scale);
@@ -107,9 +107,9 @@ PoseSolveResult solve_pose(const Pose6& start, const std::vector<LineMatch>& lin
     throw Error(ErrorKind::kInput,
                 "unknown pose solver '" + options.solver + "' (ceres | normal_equations)");
   }
-  const NormalEquationsSolution solved =
-      options.solver == "ceres" ? minimise_with_ceres(start, lines, planes, options)
-                                : minimise_on_normal_equations(start, lines, planes, options);
+  const MinimiserResult solved = options.solver == "ceres"
+                                     ? minimise_with_ceres(start, lines, planes, options)
+                                     : minimise_on_normal_equations(start, lines, planes, options);
   if (!solved.pose.allFinite()) {
     result.finite = false;
     return result;
