@@ -1,6 +1,8 @@
 #include "lidar_slam/backend/correspondences.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 namespace lidar_slam {
@@ -30,17 +32,27 @@ Neighbourhood analyse(const std::vector<Eigen::Vector3f>& points) {
   return n;
 }
 
-/// The k map neighbours of `world` when all k lie within the gate, else null. The buffer is
-/// reused from call to call (one per thread).
+/// The k map neighbours of `world` when all k lie within the gate, else null; the buffer is
+/// reused from call to call (one per thread). `stable` receives how far `world` may move with
+/// the same k nearest, all within the gate: both the k-th and the next distance change by at
+/// most the move (triangle inequality), so the set holds while the move is under half their
+/// gap and under the k-th's margin to the gate. The margin of 10 um covers float rounding.
 const std::vector<Eigen::Vector3f>* full_neighbourhood(const Eigen::Vector3f& world,
                                                        const VoxelNeighbours& map,
-                                                       const MapMatchOptions& options) {
+                                                       const MapMatchOptions& options,
+                                                       float& stable) {
   thread_local std::vector<Eigen::Vector3f> near;
   thread_local std::vector<float> sq;
-  map.nearest(world, options.neighbours, near, sq);
+  float next_sq = 0.0F;
+  stable = 0.0F;
+  map.nearest(world, options.neighbours, near, sq, &next_sq);
   if (static_cast<int>(near.size()) < options.neighbours || sq.back() >= options.max_sq_dist) {
     return nullptr;
   }
+  const float kth = std::sqrt(sq.back());
+  const float to_next = 0.5F * (std::sqrt(next_sq) - kth);
+  const float to_gate = static_cast<float>(std::sqrt(options.max_sq_dist)) - kth;
+  stable = std::max(0.0F, std::min(to_next, to_gate) - 1e-5F);
   return &near;
 }
 
@@ -52,8 +64,9 @@ std::vector<LineMatch> match_edges_scan(const FeatureCloud& edges, const Pose6& 
   std::vector<LineMatch> matches;
   std::vector<int> idx;
   std::vector<float> sq;
+  const PoseTransform to_last(guess);
   for (const FeaturePoint& f : edges) {
-    last_edges.nearest(transformed(guess, f.p), options.candidates, idx, sq);
+    last_edges.nearest(to_last(f.p), options.candidates, idx, sq);
     if (idx.empty() || sq[0] >= options.max_sq_dist) continue;
     const int a = idx[0];
     const int ring = last_edges.row(a);
@@ -80,8 +93,9 @@ std::vector<PlaneMatch> match_planes_scan(const FeatureCloud& flats, const Pose6
   std::vector<PlaneMatch> matches;
   std::vector<int> idx;
   std::vector<float> sq;
+  const PoseTransform to_last(guess);
   for (const FeaturePoint& f : flats) {
-    last_surfaces.nearest(transformed(guess, f.p), options.candidates, idx, sq);
+    last_surfaces.nearest(to_last(f.p), options.candidates, idx, sq);
     if (idx.empty() || sq[0] >= options.max_sq_dist) continue;
     const int a = idx[0];
     const int ring = last_surfaces.row(a);
@@ -103,38 +117,42 @@ std::vector<PlaneMatch> match_planes_scan(const FeatureCloud& flats, const Pose6
   return matches;
 }
 
-std::optional<LineMatch> match_edge_map(const Eigen::Vector3f& point, const Eigen::Vector3f& world,
-                                        const VoxelNeighbours& map,
-                                        const MapMatchOptions& options) {
-  const std::vector<Eigen::Vector3f>* near = full_neighbourhood(world, map, options);
-  if (near == nullptr) return std::nullopt;
+MapSearch<LineMatch> search_edge_map(const Eigen::Vector3f& point, const Eigen::Vector3f& world,
+                                     const VoxelNeighbours& map, const MapMatchOptions& options) {
+  MapSearch<LineMatch> found;
+  const std::vector<Eigen::Vector3f>* near =
+      full_neighbourhood(world, map, options, found.stable_distance);
+  if (near == nullptr) return found;
   const Neighbourhood n = analyse(*near);
-  if (n.eigenvalues[2] <= options.line_ratio * n.eigenvalues[1]) return std::nullopt;  // no line
-  const Eigen::Vector3d direction = n.eigenvectors.col(2);
-  if (options.max_line_distance > 0.0 &&
-      (world.cast<double>() - n.centroid).cross(direction).norm() > options.max_line_distance) {
-    return std::nullopt;
-  }
-  return LineMatch{point.cast<double>(), n.centroid, direction};
+  if (n.eigenvalues[2] <= options.line_ratio * n.eigenvalues[1]) return found;  // no line
+  found.match = LineMatch{point.cast<double>(), n.centroid, n.eigenvectors.col(2)};
+  return found;
 }
 
-std::optional<PlaneMatch> match_plane_map(const Eigen::Vector3f& point,
-                                          const Eigen::Vector3f& world, const VoxelNeighbours& map,
-                                          const MapMatchOptions& options) {
-  const std::vector<Eigen::Vector3f>* near = full_neighbourhood(world, map, options);
-  if (near == nullptr) return std::nullopt;
+bool near_line(const LineMatch& line, const Eigen::Vector3f& world,
+               const MapMatchOptions& options) {
+  return options.max_line_distance <= 0.0 ||
+         (world.cast<double>() - line.on_line).cross(line.direction).norm() <=
+             options.max_line_distance;
+}
+
+MapSearch<PlaneMatch> search_plane_map(const Eigen::Vector3f& point, const Eigen::Vector3f& world,
+                                       const VoxelNeighbours& map, const MapMatchOptions& options) {
+  MapSearch<PlaneMatch> found;
+  const std::vector<Eigen::Vector3f>* near =
+      full_neighbourhood(world, map, options, found.stable_distance);
+  if (near == nullptr) return found;
   // A PCA fit rather than LOAM's n.x = -1 least squares, which breaks down for planes that
   // pass near the map origin.
   const Neighbourhood n = analyse(*near);
-  if (n.eigenvalues[1] < options.min_plane_spread * n.eigenvalues[2]) return std::nullopt;  // line
+  if (n.eigenvalues[1] < options.min_plane_spread * n.eigenvalues[2]) return found;  // a line
   const Eigen::Vector3d normal = n.eigenvectors.col(0);
   const double offset = -normal.dot(n.centroid);
   for (const Eigen::Vector3f& m : *near) {
-    if (std::abs(normal.dot(m.cast<double>()) + offset) > options.plane_tolerance) {
-      return std::nullopt;
-    }
+    if (std::abs(normal.dot(m.cast<double>()) + offset) > options.plane_tolerance) return found;
   }
-  return PlaneMatch{point.cast<double>(), normal, offset};
+  found.match = PlaneMatch{point.cast<double>(), normal, offset};
+  return found;
 }
 
 }  // namespace lidar_slam

@@ -68,9 +68,9 @@ ScanToMapResult refine_against_map(const Eigen::Isometry3d& predicted, const Que
   thread_local CloudMatcher<PlaneMatch> surfaces;
   thread_local CloudMatcher<PlaneMatch> ground;
   thread_local std::vector<PlaneMatch> planes;
-  edges.reset(match_edge_map, edge_match, reuse);
-  surfaces.reset(match_plane_map, surface_match, reuse);
-  ground.reset(match_plane_map, ground_match, reuse);
+  edges.reset(search_edge_map, near_line, edge_match, reuse);
+  surfaces.reset(search_plane_map, nullptr, surface_match, reuse);
+  ground.reset(search_plane_map, nullptr, ground_match, reuse);
   for (int round = 0; round < rounds; ++round) {
     const MapQuery& scan = query_at(to_isometry(x));
     const std::vector<LineMatch>& lines = edges.match(scan.edges, x, map.edges());

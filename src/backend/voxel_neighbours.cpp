@@ -84,20 +84,26 @@ void VoxelNeighbours::remove(const std::vector<Eigen::Vector3f>& points, int own
 }
 
 void VoxelNeighbours::nearest(const Eigen::Vector3f& q, int k, std::vector<Eigen::Vector3f>& points,
-                              std::vector<float>& sq_dists) const {
+                              std::vector<float>& sq_dists, float* next_sq) const {
   points.clear();
   sq_dists.clear();
+  if (next_sq != nullptr) *next_sq = 0.0F;
   if (k <= 0 || !q.allFinite() || size_ == 0) return;
-  // The k best so far, sorted; k is small (5 to 10), so insertion beats a heap.
+  // The k + 1 best so far, sorted (the last one only bounds next_sq); k is small (5 to 10), so
+  // insertion beats a heap.
   thread_local std::vector<Candidate> best;
-  const auto limit = static_cast<std::size_t>(k);
+  const auto wanted = static_cast<std::size_t>(k);
+  const std::size_t limit = wanted + 1;
+  float searched_sq = 0.0F;
   // Most queries find their k neighbours well inside the radius (a 10-point ground patch
   // spans about 0.7 m of a 2 m radius), so half the radius is searched first: it usually
   // overlaps one or two cells instead of four to eight. When k points lie within it they
-  // are exactly the k nearest; otherwise the full radius is searched again.
+  // are exactly the k nearest (and a missing (k+1)-th lies beyond it); otherwise the full
+  // radius is searched again.
   for (const double radius : {0.5 * radius_, radius_}) {
     best.clear();
     const auto max_sq = static_cast<float>(radius * radius);
+    searched_sq = max_sq;
     const auto r = static_cast<float>(radius);
     const Eigen::Vector3f lo = q.array() - r, hi = q.array() + r;
     const std::int64_t x0 = voxel(lo.x(), inv_cell_), x1 = voxel(hi.x(), inv_cell_);
@@ -121,12 +127,14 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& q, int k, std::vector<Eigen
         }
       }
     }
-    if (best.size() == limit) break;
+    if (best.size() >= wanted) break;
   }
-  for (const Candidate& c : best) {
-    points.push_back(*c.p);
-    sq_dists.push_back(c.sq);
+  const std::size_t found = std::min(best.size(), wanted);
+  for (std::size_t i = 0; i < found; ++i) {
+    points.push_back(*best[i].p);
+    sq_dists.push_back(best[i].sq);
   }
+  if (next_sq != nullptr) *next_sq = best.size() == limit ? best.back().sq : searched_sq;
 }
 
 }  // namespace lidar_slam

@@ -56,6 +56,37 @@ TEST(VoxelNeighbours, NearestMatchesBruteForceWithinTheRadius) {
   }
 }
 
+TEST(VoxelNeighbours, NextSquaredDistanceBoundsEveryOtherPoint) {
+  std::mt19937 rng(11);
+  const std::vector<Eigen::Vector3f> cloud = random_points(5000, rng, 5.0F);
+  const double radius = 1.0;
+  VoxelNeighbours map(0.0, radius);
+  map.insert(cloud, 0);
+  std::vector<Eigen::Vector3f> near;
+  std::vector<float> sq;
+  int with_next = 0;
+  for (const Eigen::Vector3f& q : random_points(300, rng, 5.5F)) {
+    for (const int k : {5, 10}) {
+      float next_sq = -1.0F;
+      map.nearest(q, k, near, sq, &next_sq);
+      const std::vector<float> all = brute_force(cloud, q, static_cast<int>(cloud.size()), 1e9);
+      const auto ku = static_cast<std::size_t>(k);
+      // The (k+1)-th's own distance when the pass that answered saw it; else the squared
+      // radius of that pass (half the radius or the radius).
+      if (sq.size() == ku && all.size() > ku && next_sq == all[ku]) ++with_next;
+      ASSERT_GT(next_sq, 0.0F);
+      // No point beyond the k returned lies closer than sqrt(next_sq).
+      if (all.size() > sq.size()) {
+        EXPECT_GE(all[sq.size()], next_sq);
+      }
+      if (!sq.empty()) {
+        EXPECT_GE(next_sq, sq.back());
+      }
+    }
+  }
+  EXPECT_GT(with_next, 300);  // most queries see their (k+1)-th
+}
+
 TEST(VoxelNeighbours, OnePointPerLeafAndTheNewestKeyframeWins) {
   VoxelNeighbours map(0.5, 1.0);
   map.insert({{0.1F, 0.1F, 0.1F}, {0.2F, 0.2F, 0.2F}, {0.7F, 0.1F, 0.1F}}, 0);

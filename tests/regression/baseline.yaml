@@ -4,16 +4,18 @@
 # legitimate numeric changes (compiler, platform, small algorithm changes): about 35 % of the
 # value, at least 0.25 percentage points, rounded up to 0.05.
 #
-# Measured 2026-12-13 (second session of the day) after scan-to-map matching began to keep the
-# match of a point that moved less than 1 cm between associations
-# (mapping.reassociate_distance) with
+# Measured 2026-12-13 (third session of the day) after scan-to-map matching began to keep a
+# point's map search while the point stays within that search's stable distance (exact: the
+# same neighbours; CloudMatcher), with
 #   tests/regression/run_gate.sh BUILD
 # demo: full 150 frames, offroad_atv: first 200 frames, both against the simulator's
 # ground-truth poses (alignment origin); kitti_2011_09_26_drive_0005: 154 frames against the
 # OXTS reference eval.reference = ins (configs/hdl64e_kitti.yaml), IMU-to-LiDAR calib applied,
 # alignment origin. Distances: demo 22.358 m, offroad_atv 118.228 m, kitti 71.357 m.
-# Before that change (the normal-equations solver in between changed no trajectory):
-# demo 0.089/0.100/0.111, offroad_atv 0.330/0.508/1.702, kitti 0.656/0.577/0.590. gpf on
+# They equal, to the digits shown, those of searching every point at every association.
+# Before, with the approximate 1 cm reuse (mapping.reassociate_distance 0.01): demo
+# 0.072/0.083/0.102, offroad_atv 0.297/0.516/2.247, kitti 0.671/0.586/0.574.
+# Before that approximation the figures were today's. gpf on
 # offroad_atv moves most with any small change (2.54 -> 1.70 -> 2.25 %): its ground on the
 # tilted mount over rolling terrain is poor (recall 0.25, docs/ALGORITHMS.md), so its
 # tolerance is wider.
@@ -23,14 +25,14 @@
 # offroad_atv 1.024/1.137/1.588, kitti 0.753/0.776/0.759 (lego/refined/gpf).
 sequences:
   demo:
-    lego: {drift_pct: 0.072, tolerance_pct: 0.25}
-    refined: {drift_pct: 0.083, tolerance_pct: 0.25}
-    gpf: {drift_pct: 0.102, tolerance_pct: 0.25}
+    lego: {drift_pct: 0.089, tolerance_pct: 0.25}
+    refined: {drift_pct: 0.100, tolerance_pct: 0.25}
+    gpf: {drift_pct: 0.111, tolerance_pct: 0.25}
   offroad_atv:
-    lego: {drift_pct: 0.297, tolerance_pct: 0.25}
-    refined: {drift_pct: 0.516, tolerance_pct: 0.25}
-    gpf: {drift_pct: 2.247, tolerance_pct: 0.80}
+    lego: {drift_pct: 0.330, tolerance_pct: 0.25}
+    refined: {drift_pct: 0.508, tolerance_pct: 0.25}
+    gpf: {drift_pct: 1.702, tolerance_pct: 0.80}
   kitti_2011_09_26_drive_0005:
-    lego: {drift_pct: 0.671, tolerance_pct: 0.25}
-    refined: {drift_pct: 0.586, tolerance_pct: 0.25}
-    gpf: {drift_pct: 0.574, tolerance_pct: 0.25}
+    lego: {drift_pct: 0.656, tolerance_pct: 0.25}
+    refined: {drift_pct: 0.577, tolerance_pct: 0.25}
+    gpf: {drift_pct: 0.590, tolerance_pct: 0.25}

@@ -26,13 +26,31 @@ void transform_point(const T* x, const T* p, T* q) {
   q[2] = -sp * p[0] + cp * sr * p[1] + cp * cr * p[2] + x[5];
 }
 
-/// transform_point for a float point, computed in double.
-inline Eigen::Vector3f transformed(const Pose6& x, const Eigen::Vector3f& p) {
-  const double in[3] = {p.x(), p.y(), p.z()};
-  double out[3];
-  transform_point(x.data(), in, out);
-  return {static_cast<float>(out[0]), static_cast<float>(out[1]), static_cast<float>(out[2])};
-}
+/// transform_point at one pose for many float points, computed in double: the sines and
+/// cosines once, not once a point (they were a thirtieth of a mapping run). The matrix
+/// entries are formed as transform_point forms them, so the results are the same bits.
+class PoseTransform {
+ public:
+  explicit PoseTransform(const Pose6& x) {
+    const double cr = std::cos(x[0]), sr = std::sin(x[0]);
+    const double cp = std::cos(x[1]), sp = std::sin(x[1]);
+    const double cy = std::cos(x[2]), sy = std::sin(x[2]);
+    r_ << cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,  //
+        sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,    //
+        -sp, cp * sr, cp * cr;
+    t_ = x.tail<3>();
+  }
+
+  Eigen::Vector3f operator()(const Eigen::Vector3f& p) const {
+    const double x = p.x(), y = p.y(), z = p.z();
+    const auto row = [&](int i) { return r_(i, 0) * x + r_(i, 1) * y + r_(i, 2) * z + t_[i]; };
+    return {static_cast<float>(row(0)), static_cast<float>(row(1)), static_cast<float>(row(2))};
+  }
+
+ private:
+  Eigen::Matrix3d r_;
+  Eigen::Vector3d t_;
+};
 
 Eigen::Isometry3d to_isometry(const Pose6& x);
 Pose6 to_pose6(const Eigen::Isometry3d& pose);

@@ -32,8 +32,11 @@ class VoxelNeighbours {
   void remove(const std::vector<Eigen::Vector3f>& points, int owner);
 
   /// The k nearest points within `radius` of q, nearest first; fewer when fewer lie within.
+  /// `next_sq`, when given, receives a squared distance within which no other map point lies:
+  /// the (k+1)-th point's, or the squared radius searched when no (k+1)-th was found. It tells
+  /// how far q may move with the same k nearest (CloudMatcher).
   void nearest(const Eigen::Vector3f& q, int k, std::vector<Eigen::Vector3f>& points,
-               std::vector<float>& sq_dists) const;
+               std::vector<float>& sq_dists, float* next_sq = nullptr) const;
 
   std::size_t size() const { return size_; }
   double radius() const { return radius_; }

@@ -79,12 +79,14 @@ struct MappingOptions {
   /// 0.50 %; KITTI 0005: 0.614 % against 0.577 %).
   int max_iterations = 6;
   int reassociate_every = 2;  ///< LM iterations between map correspondence searches
-  /// Metres: at a re-association, a matched scan point that has moved less than this since
-  /// its last search keeps its line or plane instead of searching the map again
-  /// (CloudMatcher); 0 searches every point every time. 1 cm: 14 % and 17 % less time on
-  /// the simulated campus and demo, with the same RPE (docs/ALGORITHMS.md); 2 cm raised the
-  /// demo's rotation RPE by a quarter.
-  double reassociate_distance = 0.01;
+  /// At a re-association a scan point keeps what its last map search found while it stays
+  /// within that search's stable distance (CloudMatcher): a new search would find the same
+  /// neighbours, so this is exact, and it saves a third of the searches on the simulated
+  /// campus. This key, in metres, adds an approximation: a matched point that has moved less
+  /// than it keeps its line or plane even where a new search might differ. 0 (the default)
+  /// keeps only what is exact; 1 cm was 4 % faster, but moved the offroad_atv drift over
+  /// 1000 frames from 0.50 to 0.63 %.
+  double reassociate_distance = 0.0;
   int min_residuals = 50;
   double degeneracy_eigenvalue = 100.0;
   /// Minimiser of each association: normal_equations (the default: the same
@@ -116,7 +118,7 @@ void visit(V& v, MappingOptions& o) {
   v.field("reassociate_every", o.reassociate_every, "iterations between re-association", 1.0,
           1000.0);
   v.field("reassociate_distance", o.reassociate_distance,
-          "metres, point motion that calls for a new association", 0.0, 100.0);
+          "metres, approximate match reuse on top of the exact (0: exact only)", 0.0, 100.0);
   v.field("min_residuals", o.min_residuals, "fewer residuals skip the update", 0.0, 1e6);
   v.field("degeneracy_eigenvalue", o.degeneracy_eigenvalue, "weak-direction threshold", 0.0, 1e9);
   v.field("solver", o.solver, "ceres | normal_equations");
