@@ -22,7 +22,7 @@ std::int64_t voxel(float v, double inverse) {
 
 struct Candidate {
   float sq;
-  std::uint64_t order;
+  std::uint32_t order;
   const Eigen::Vector3f* p;
   bool operator<(const Candidate& o) const { return sq != o.sq ? sq < o.sq : order < o.order; }
 };
@@ -43,32 +43,27 @@ std::uint64_t VoxelNeighbours::leaf_key(const Eigen::Vector3f& p) const {
   return pack(voxel(p.x(), inv_leaf_), voxel(p.y(), inv_leaf_), voxel(p.z(), inv_leaf_));
 }
 
-void VoxelNeighbours::erase_from_cell(std::uint64_t cell, std::uint64_t leaf) {
-  std::vector<Entry>* found = cells_.find(cell);
+void VoxelNeighbours::erase_from_cell(const Owner& held) {
+  std::vector<Entry>* found = cells_.find(held.cell);
   if (found == nullptr) return;
   std::vector<Entry>& entries = *found;
   const auto e = std::find_if(entries.begin(), entries.end(),
-                              [leaf](const Entry& x) { return x.leaf == leaf; });
+                              [&held](const Entry& x) { return x.p == held.p; });
   if (e == entries.end()) return;
   entries.erase(e);  // keeps the order of the others: results stay deterministic
   --size_;
-  if (entries.empty()) cells_.erase(cell);
+  if (entries.empty()) cells_.erase(held.cell);
 }
 
 void VoxelNeighbours::insert(const std::vector<Eigen::Vector3f>& points, int owner) {
   for (const Eigen::Vector3f& p : points) {
     if (!p.allFinite()) continue;
-    const std::uint64_t leaf = leaf_key(p);
     const std::uint64_t cell = cell_key(p);
-    const auto held = leaves_.find(leaf);
-    if (held != leaves_.end()) {
-      if (held->second.keyframe == owner) continue;  // this keyframe already has the voxel
-      erase_from_cell(held->second.cell, leaf);      // the newer view replaces the older
-      held->second = {owner, cell};
-    } else {
-      leaves_.emplace(leaf, Owner{owner, cell});
-    }
-    cells_[cell].push_back({p, next_order_++, leaf});
+    Owner& held = leaves_[leaf_key(p)];
+    if (held.keyframe == owner) continue;           // this keyframe already has the voxel
+    if (held.keyframe >= 0) erase_from_cell(held);  // the newer view replaces the older
+    held = {owner, cell, p};
+    cells_[cell].push_back({p, next_order_++});
     ++size_;
   }
 }
@@ -76,10 +71,11 @@ void VoxelNeighbours::insert(const std::vector<Eigen::Vector3f>& points, int own
 void VoxelNeighbours::remove(const std::vector<Eigen::Vector3f>& points, int owner) {
   for (const Eigen::Vector3f& p : points) {
     if (!p.allFinite()) continue;
-    const auto held = leaves_.find(leaf_key(p));
-    if (held == leaves_.end() || held->second.keyframe != owner) continue;
-    erase_from_cell(held->second.cell, held->first);
-    leaves_.erase(held);
+    const std::uint64_t leaf = leaf_key(p);
+    Owner* held = leaves_.find(leaf);
+    if (held == nullptr || held->keyframe != owner) continue;
+    erase_from_cell(*held);
+    leaves_.erase(leaf);
   }
 }
 
@@ -92,9 +88,15 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& q, int k, std::vector<Eigen
   // The k + 1 best so far, sorted (the last one only bounds next_sq); k is small (5 to 10), so
   // insertion beats a heap.
   thread_local std::vector<Candidate> best;
+  struct Inside {
+    float sq;
+    std::uint32_t index;
+  };
+  thread_local std::vector<Inside> inside;  // one cell's points within the ball
   const auto wanted = static_cast<std::size_t>(k);
   const std::size_t limit = wanted + 1;
   float searched_sq = 0.0F;
+  const float qx = q.x(), qy = q.y(), qz = q.z();  // in registers: `inside` might alias q
   // Most queries find their k neighbours well inside the radius (a 10-point ground patch
   // spans about 0.7 m of a 2 m radius), so half the radius is searched first: it usually
   // overlaps one or two cells instead of four to eight. When k points lie within it they
@@ -114,10 +116,22 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& q, int k, std::vector<Eigen
         for (std::int64_t z = z0; z <= z1; ++z) {
           const std::vector<Entry>* cell = cells_.find(pack(x, y, z));
           if (cell == nullptr) continue;
-          for (const Entry& e : *cell) {
-            const float sq = (e.p - q).squaredNorm();
-            if (sq > max_sq) continue;
-            const Candidate c{sq, e.order, &e.p};
+          // Branch-free first: which points lie in the ball (a few in a hundred). Testing each
+          // with a branch mispredicted often enough to cost most of the query.
+          const std::size_t n = cell->size();
+          if (inside.size() < n) inside.resize(n);
+          const Entry* entries = cell->data();
+          std::size_t m = 0;
+          for (std::size_t i = 0; i < n; ++i) {
+            const float dx = entries[i].p.x() - qx, dy = entries[i].p.y() - qy,
+                        dz = entries[i].p.z() - qz;
+            const float sq = dx * dx + dy * dy + dz * dz;
+            inside[m] = {sq, static_cast<std::uint32_t>(i)};
+            m += sq <= max_sq ? 1 : 0;
+          }
+          for (std::size_t j = 0; j < m; ++j) {
+            const Entry& e = entries[inside[j].index];
+            const Candidate c{inside[j].sq, e.order, &e.p};
             if (best.size() == limit && !(c < best.back())) continue;
             if (best.size() < limit) best.push_back(c);
             std::size_t i = best.size() - 1;

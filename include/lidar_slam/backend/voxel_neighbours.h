@@ -13,7 +13,6 @@
 // results are deterministic.
 #include <Eigen/Core>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "lidar_slam/backend/cell_table.h"
@@ -26,7 +25,7 @@ class VoxelNeighbours {
   /// `leaf`: thinning voxel (0 keeps every point); `radius`: the largest search radius used.
   VoxelNeighbours(double leaf, double radius);
 
-  /// Adds world-frame points owned by `owner` (a keyframe id).
+  /// Adds world-frame points owned by `owner` (a keyframe id, 0 or more).
   void insert(const std::vector<Eigen::Vector3f>& points, int owner);
   /// Removes the points `owner` still holds (those not replaced by a newer keyframe).
   void remove(const std::vector<Eigen::Vector3f>& points, int owner);
@@ -42,25 +41,30 @@ class VoxelNeighbours {
   double radius() const { return radius_; }
 
  private:
+  /// 16 bytes, so a cell's scan reads as few cache lines as it can (it is most of a query).
   struct Entry {
     Eigen::Vector3f p;
-    std::uint64_t order;  ///< insertion sequence, the tie-break
-    std::uint64_t leaf;   ///< key of its thinning voxel
+    /// Insertion sequence, the tie-break. It wraps after 2^32 insertions (over a million
+    /// keyframes), which would change only which of two equidistant points comes first.
+    std::uint32_t order;
   };
+  /// Who holds a thinning voxel: its keyframe, the cell of its point and the point itself,
+  /// which identifies the entry to erase.
   struct Owner {
-    int keyframe;
-    std::uint64_t cell;
+    int keyframe = -1;
+    std::uint64_t cell = 0;
+    Eigen::Vector3f p = Eigen::Vector3f::Zero();
   };
 
   std::uint64_t cell_key(const Eigen::Vector3f& p) const;
   std::uint64_t leaf_key(const Eigen::Vector3f& p) const;
-  void erase_from_cell(std::uint64_t cell, std::uint64_t leaf);
+  void erase_from_cell(const Owner& held);
 
   double leaf_ = 0.0, radius_ = 1.0;
   double inv_leaf_ = 0.0, inv_cell_ = 0.5;  ///< cells are twice the radius
   CellTable<std::vector<Entry>> cells_;
-  std::unordered_map<std::uint64_t, Owner> leaves_;  ///< thinning voxel -> who holds it
-  std::uint64_t next_order_ = 0;
+  CellTable<Owner> leaves_;  ///< thinning voxel -> who holds it
+  std::uint32_t next_order_ = 0;
   std::size_t size_ = 0;
 };
 
