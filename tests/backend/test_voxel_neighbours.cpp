@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <random>
 #include <utility>
@@ -73,11 +74,12 @@ TEST(VoxelNeighbours, NextSquaredDistanceBoundsEveryOtherPoint) {
       const auto ku = static_cast<std::size_t>(k);
       // The (k+1)-th's own distance when the pass that answered saw it; else the squared
       // radius of that pass (half the radius or the radius).
-      if (sq.size() == ku && all.size() > ku && next_sq == all[ku]) ++with_next;
+      if (sq.size() == ku && all.size() > ku && std::abs(next_sq - all[ku]) < 1e-6F) ++with_next;
       ASSERT_GT(next_sq, 0.0F);
-      // No point beyond the k returned lies closer than sqrt(next_sq).
+      // No point beyond the k returned lies closer than sqrt(next_sq) (to float rounding:
+      // the two sum the squares in different orders).
       if (all.size() > sq.size()) {
-        EXPECT_GE(all[sq.size()], next_sq);
+        EXPECT_GE(all[sq.size()], next_sq * (1.0F - 1e-6F));
       }
       if (!sq.empty()) {
         EXPECT_GE(next_sq, sq.back());
