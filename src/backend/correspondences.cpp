@@ -32,30 +32,6 @@ Neighbourhood analyse(const std::vector<Eigen::Vector3f>& points) {
   return n;
 }
 
-/// The k map neighbours of `world` when all k lie within the gate, else null; the buffer is
-/// reused from call to call (one per thread). `stable` receives how far `world` may move with
-/// the same k nearest, all within the gate: both the k-th and the next distance change by at
-/// most the move (triangle inequality), so the set holds while the move is under half their
-/// gap and under the k-th's margin to the gate. The margin of 10 um covers float rounding.
-const std::vector<Eigen::Vector3f>* full_neighbourhood(const Eigen::Vector3f& world,
-                                                       const VoxelNeighbours& map,
-                                                       const MapMatchOptions& options,
-                                                       float& stable) {
-  thread_local std::vector<Eigen::Vector3f> near;
-  thread_local std::vector<float> sq;
-  float next_sq = 0.0F;
-  stable = 0.0F;
-  map.nearest(world, options.neighbours, near, sq, &next_sq);
-  if (static_cast<int>(near.size()) < options.neighbours || sq.back() >= options.max_sq_dist) {
-    return nullptr;
-  }
-  const float kth = std::sqrt(sq.back());
-  const float to_next = 0.5F * (std::sqrt(next_sq) - kth);
-  const float to_gate = static_cast<float>(std::sqrt(options.max_sq_dist)) - kth;
-  stable = std::max(0.0F, std::min(to_next, to_gate) - 1e-5F);
-  return &near;
-}
-
 }  // namespace
 
 std::vector<LineMatch> match_edges_scan(const FeatureCloud& edges, const Pose6& guess,
@@ -117,16 +93,12 @@ std::vector<PlaneMatch> match_planes_scan(const FeatureCloud& flats, const Pose6
   return matches;
 }
 
-MapSearch<LineMatch> search_edge_map(const Eigen::Vector3f& point, const Eigen::Vector3f& world,
-                                     const VoxelNeighbours& map, const MapMatchOptions& options) {
-  MapSearch<LineMatch> found;
-  const std::vector<Eigen::Vector3f>* near =
-      full_neighbourhood(world, map, options, found.stable_distance);
-  if (near == nullptr) return found;
-  const Neighbourhood n = analyse(*near);
-  if (n.eigenvalues[2] <= options.line_ratio * n.eigenvalues[1]) return found;  // no line
-  found.match = LineMatch{point.cast<double>(), n.centroid, n.eigenvectors.col(2)};
-  return found;
+std::optional<LineMatch> fit_edge(const Eigen::Vector3f& point,
+                                  const std::vector<Eigen::Vector3f>& neighbours,
+                                  const MapMatchOptions& options) {
+  const Neighbourhood n = analyse(neighbours);
+  if (n.eigenvalues[2] <= options.line_ratio * n.eigenvalues[1]) return std::nullopt;  // no line
+  return LineMatch{point.cast<double>(), n.centroid, n.eigenvectors.col(2)};
 }
 
 bool near_line(const LineMatch& line, const Eigen::Vector3f& world,
@@ -136,23 +108,22 @@ bool near_line(const LineMatch& line, const Eigen::Vector3f& world,
              options.max_line_distance;
 }
 
-MapSearch<PlaneMatch> search_plane_map(const Eigen::Vector3f& point, const Eigen::Vector3f& world,
-                                       const VoxelNeighbours& map, const MapMatchOptions& options) {
-  MapSearch<PlaneMatch> found;
-  const std::vector<Eigen::Vector3f>* near =
-      full_neighbourhood(world, map, options, found.stable_distance);
-  if (near == nullptr) return found;
+std::optional<PlaneMatch> fit_plane(const Eigen::Vector3f& point,
+                                    const std::vector<Eigen::Vector3f>& neighbours,
+                                    const MapMatchOptions& options) {
   // A PCA fit rather than LOAM's n.x = -1 least squares, which breaks down for planes that
   // pass near the map origin.
-  const Neighbourhood n = analyse(*near);
-  if (n.eigenvalues[1] < options.min_plane_spread * n.eigenvalues[2]) return found;  // a line
+  const Neighbourhood n = analyse(neighbours);
+  if (n.eigenvalues[1] < options.min_plane_spread * n.eigenvalues[2])
+    return std::nullopt;  // a line
   const Eigen::Vector3d normal = n.eigenvectors.col(0);
   const double offset = -normal.dot(n.centroid);
-  for (const Eigen::Vector3f& m : *near) {
-    if (std::abs(normal.dot(m.cast<double>()) + offset) > options.plane_tolerance) return found;
+  for (const Eigen::Vector3f& m : neighbours) {
+    if (std::abs(normal.dot(m.cast<double>()) + offset) > options.plane_tolerance) {
+      return std::nullopt;
+    }
   }
-  found.match = PlaneMatch{point.cast<double>(), normal, offset};
-  return found;
+  return PlaneMatch{point.cast<double>(), normal, offset};
 }
 
 }  // namespace lidar_slam

@@ -62,15 +62,15 @@ ScanToMapResult refine_against_map(const Eigen::Isometry3d& predicted, const Que
   const int rounds =
       (mapping.max_iterations + mapping.reassociate_every - 1) / mapping.reassociate_every;
   Pose6 x = to_pose6(predicted);
-  const double reuse = mapping.reassociate_distance;
+  const bool reuse = mapping.reuse_searches;
   // Kept from frame to frame for their buffers only (see CloudMatcher::reset).
   thread_local CloudMatcher<LineMatch> edges;
   thread_local CloudMatcher<PlaneMatch> surfaces;
   thread_local CloudMatcher<PlaneMatch> ground;
   thread_local std::vector<PlaneMatch> planes;
-  edges.reset(search_edge_map, near_line, edge_match, reuse);
-  surfaces.reset(search_plane_map, nullptr, surface_match, reuse);
-  ground.reset(search_plane_map, nullptr, ground_match, reuse);
+  edges.reset(fit_edge, near_line, edge_match, reuse);
+  surfaces.reset(fit_plane, nullptr, surface_match, reuse);
+  ground.reset(fit_plane, nullptr, ground_match, reuse);
   for (int round = 0; round < rounds; ++round) {
     const MapQuery& scan = query_at(to_isometry(x));
     const std::vector<LineMatch>& lines = edges.match(scan.edges, x, map.edges());

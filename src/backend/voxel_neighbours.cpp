@@ -80,13 +80,22 @@ void VoxelNeighbours::remove(const std::vector<Eigen::Vector3f>& points, int own
 }
 
 void VoxelNeighbours::nearest(const Eigen::Vector3f& q, int k, std::vector<Eigen::Vector3f>& points,
-                              std::vector<float>& sq_dists, float* next_sq) const {
-  points.clear();
-  sq_dists.clear();
-  if (next_sq != nullptr) *next_sq = 0.0F;
-  if (k <= 0 || !q.allFinite() || size_ == 0) return;
-  // The k + 1 best so far, sorted (the last one only bounds next_sq); k is small (5 to 10), so
-  // insertion beats a heap.
+                              std::vector<float>& sq_dists) const {
+  thread_local Neighbours found;
+  nearest(q, k, 0, found);
+  points = found.points;
+  sq_dists = found.sq_dists;
+}
+
+void VoxelNeighbours::nearest(const Eigen::Vector3f& query, int k, int extra,
+                              Neighbours& out) const {
+  out.points.clear();
+  out.sq_dists.clear();
+  out.orders.clear();
+  out.next_sq = 0.0F;
+  if (k <= 0 || !query.allFinite() || size_ == 0) return;
+  // The k + extra + 1 best so far, sorted (the last one only bounds next_sq); they are few
+  // (5 to 15), so insertion beats a heap.
   thread_local std::vector<Candidate> best;
   struct Inside {
     float sq;
@@ -94,14 +103,15 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& q, int k, std::vector<Eigen
   };
   thread_local std::vector<Inside> inside;  // one cell's points within the ball
   const auto wanted = static_cast<std::size_t>(k);
-  const std::size_t limit = wanted + 1;
+  const std::size_t returned = wanted + static_cast<std::size_t>(std::max(extra, 0));
+  const std::size_t limit = returned + 1;
   float searched_sq = 0.0F;
-  const float qx = q.x(), qy = q.y(), qz = q.z();  // in registers: `inside` might alias q
+  const Eigen::Vector3f q = query;  // a local: `inside` might alias the caller's point
   // Most queries find their k neighbours well inside the radius (a 10-point ground patch
   // spans about 0.7 m of a 2 m radius), so half the radius is searched first: it usually
   // overlaps one or two cells instead of four to eight. When k points lie within it they
-  // are exactly the k nearest (and a missing (k+1)-th lies beyond it); otherwise the full
-  // radius is searched again.
+  // are exactly the k nearest (and what is not returned lies beyond the best returned, or
+  // beyond that half radius); otherwise the full radius is searched again.
   for (const double radius : {0.5 * radius_, radius_}) {
     best.clear();
     const auto max_sq = static_cast<float>(radius * radius);
@@ -123,9 +133,7 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& q, int k, std::vector<Eigen
           const Entry* entries = cell->data();
           std::size_t m = 0;
           for (std::size_t i = 0; i < n; ++i) {
-            const float dx = entries[i].p.x() - qx, dy = entries[i].p.y() - qy,
-                        dz = entries[i].p.z() - qz;
-            const float sq = dx * dx + dy * dy + dz * dz;
+            const float sq = squared_distance(entries[i].p, q);
             inside[m] = {sq, static_cast<std::uint32_t>(i)};
             m += sq <= max_sq ? 1 : 0;
           }
@@ -143,12 +151,13 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& q, int k, std::vector<Eigen
     }
     if (best.size() >= wanted) break;
   }
-  const std::size_t found = std::min(best.size(), wanted);
+  const std::size_t found = std::min(best.size(), returned);
   for (std::size_t i = 0; i < found; ++i) {
-    points.push_back(*best[i].p);
-    sq_dists.push_back(best[i].sq);
+    out.points.push_back(*best[i].p);
+    out.sq_dists.push_back(best[i].sq);
+    out.orders.push_back(best[i].order);
   }
-  if (next_sq != nullptr) *next_sq = best.size() == limit ? best.back().sq : searched_sq;
+  out.next_sq = best.size() == limit ? best.back().sq : searched_sq;
 }
 
 }  // namespace lidar_slam

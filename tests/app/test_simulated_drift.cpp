@@ -132,18 +132,43 @@ double step(const Position& a, const Position& b) {
 }
 
 /// The sequence's config with both solves on Ceres instead of the normal-equations solver.
-fs::path config_with_ceres(const fs::path& sequence) {
+/// The sequence's config with every `from` replaced by `to`, `count` times expected.
+fs::path config_with(const fs::path& sequence, const std::string& from, const std::string& to,
+                     int count, const std::string& suffix) {
   std::ifstream in(sequence / "config.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   int replaced = 0;
-  for (std::size_t at = 0;
-       (at = text.find("solver: \"normal_equations\"", at)) != std::string::npos; ++replaced) {
-    text.replace(at, 26, "solver: \"ceres\"");
+  for (std::size_t at = 0; (at = text.find(from, at)) != std::string::npos; ++replaced) {
+    text.replace(at, from.size(), to);
   }
-  EXPECT_EQ(replaced, 2) << "odometry.solver and mapping.solver";
-  const fs::path out = work_dir() / (sequence.filename().string() + "_ceres.yaml");
+  EXPECT_EQ(replaced, count) << from;
+  const fs::path out = work_dir() / (sequence.filename().string() + suffix + ".yaml");
   std::ofstream(out) << text;
   return out;
+}
+
+fs::path config_with_ceres(const fs::path& sequence) {
+  // odometry.solver and mapping.solver
+  return config_with(sequence, "solver: \"normal_equations\"", "solver: \"ceres\"", 2, "_ceres");
+}
+
+std::string file_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Scan-to-map matching ranks each point's kept map candidates again instead of searching
+// whenever they provably hold its k nearest (CloudMatcher). That must change nothing: the
+// trajectory is byte for byte the one of searching every point at every association.
+TEST(SearchReuse, RankingKeptCandidatesGivesTheTrajectoryOfSearchingEveryTime) {
+  const fs::path seq = simulate("campus_slopes", 200);
+  const fs::path searching =
+      config_with(seq, "reuse_searches: true", "reuse_searches: false", 1, "_searching");
+  const std::string reused = file_text(run(seq, "refined") / "trajectory.kitti");
+  const std::string searched =
+      file_text(run(seq, "refined", searching, "_searching") / "trajectory.kitti");
+  ASSERT_FALSE(reused.empty());
+  EXPECT_TRUE(reused == searched) << "the trajectories differ";
 }
 
 // The hand-written minimiser takes Ceres' steps (tests/backend/test_pose_solver.cpp); over a

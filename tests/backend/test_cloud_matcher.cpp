@@ -1,160 +1,168 @@
-// CloudMatcher: which points search the map again and which keep their result, and that
-// keeping gives what a new search would.
+// CloudMatcher: ranking kept candidates again gives, bit for bit, what new searches give, and
+// saves the searches.
 #include "lidar_slam/backend/cloud_matcher.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 namespace lidar_slam {
 namespace {
 
-int searches = 0;
-float stable = 0.0F;  // what the stand-in search reports as MapSearch::stable_distance
-
-/// Every point at x > 0 matches the plane x = 0; the others match nothing.
-MapSearch<PlaneMatch> count_and_match(const Eigen::Vector3f& point, const Eigen::Vector3f& world,
-                                      const VoxelNeighbours&, const MapMatchOptions&) {
-  ++searches;
-  MapSearch<PlaneMatch> s;
-  s.stable_distance = stable;
-  if (world.x() > 0.0F)
-    s.match = PlaneMatch{point.cast<double>(), Eigen::Vector3d::UnitX(), -world.x()};
-  return s;
-}
-
-Pose6 shifted(double dx) {
-  Pose6 x = Pose6::Zero();
-  x[pose6::kX] = dx;
-  return x;
-}
-
-const VoxelNeighbours kMap(0.1, 1.0);  // never searched: count_and_match stands in for it
-const std::vector<Eigen::Vector3f> kPoints = {{1, 0, 0}, {2, 0, 0}, {-1, 0, 0}};
-
-/// A matcher on count_and_match whose searches report `stable_distance`, with the search
-/// count set back to zero.
-CloudMatcher<PlaneMatch> counting_matcher(float stable_distance, double reuse_distance,
-                                          CloudMatcher<PlaneMatch>::Gate gate = nullptr) {
-  CloudMatcher<PlaneMatch> m;
-  m.reset(count_and_match, gate, {}, reuse_distance);
-  searches = 0;
-  stable = stable_distance;
-  return m;
-}
-
-TEST(CloudMatcher, WithoutStableResultsEveryPointSearchesEveryTime) {
-  CloudMatcher<PlaneMatch> m = counting_matcher(0.0F, 0.0);
-  EXPECT_EQ(m.match(kPoints, shifted(0.0), kMap).size(), 2U);
-  EXPECT_EQ(m.match(kPoints, shifted(0.0), kMap).size(), 2U);
-  EXPECT_EQ(searches, 6);
-}
-
-TEST(CloudMatcher, PointsWithinTheirStableDistanceKeepTheirResult) {
-  CloudMatcher<PlaneMatch> m = counting_matcher(0.01F, 0.0);
-  const std::vector<PlaneMatch> first = m.match(kPoints, shifted(0.0), kMap);
-  ASSERT_EQ(first.size(), 2U);
-  EXPECT_EQ(searches, 3);
-  // 5 mm: all three keep what they found, the unmatched one its "no match" too.
-  const std::vector<PlaneMatch> second = m.match(kPoints, shifted(0.005), kMap);
-  EXPECT_EQ(searches, 3);
-  ASSERT_EQ(second.size(), 2U);
-  EXPECT_DOUBLE_EQ(second[0].offset, first[0].offset);
-  EXPECT_DOUBLE_EQ(second[1].offset, first[1].offset);
-  // 2 cm from where they searched: all search again and find the planes at the new places.
-  const std::vector<PlaneMatch> third = m.match(kPoints, shifted(0.02), kMap);
-  EXPECT_EQ(searches, 6);
-  ASSERT_EQ(third.size(), 2U);
-  EXPECT_NEAR(third[0].offset, -1.02, 1e-6);
-}
-
-TEST(CloudMatcher, ReuseDistanceKeepsMatchesOnlyAndBeyondTheStableDistance) {
-  CloudMatcher<PlaneMatch> m = counting_matcher(0.001F, 0.01);
-  m.match(kPoints, shifted(0.0), kMap);
-  EXPECT_EQ(searches, 3);
-  // 5 mm is past the stable 1 mm: the matched points keep their planes (within the reuse
-  // distance), the unmatched one searches again.
-  m.match(kPoints, shifted(0.005), kMap);
-  EXPECT_EQ(searches, 4);
-}
-
-TEST(CloudMatcher, TheGateIsAskedAtEveryPlace) {
-  // Accepts a plane only while the point lies within 1.5 m of x = 0.
-  const auto gate = [](const PlaneMatch&, const Eigen::Vector3f& world, const MapMatchOptions&) {
-    return world.x() < 1.5F;
-  };
-  CloudMatcher<PlaneMatch> m = counting_matcher(1.0F, 0.0, gate);
-  EXPECT_EQ(m.match(kPoints, shifted(0.0), kMap).size(), 1U);  // x = 2 is past the gate
-  EXPECT_EQ(m.match(kPoints, shifted(0.6), kMap).size(), 0U);  // kept, but both now past it
-  EXPECT_EQ(searches, 3);
-}
-
-TEST(CloudMatcher, KeptMatchesTakeTheNewPointAndResetForgetsThem) {
-  CloudMatcher<PlaneMatch> m = counting_matcher(0.05F, 0.0);
-  m.match({{1, 0, 0}}, shifted(0.0), kMap);
-  // De-skew moves the point a little within a solve: the plane stays, the point follows.
-  const std::vector<PlaneMatch> moved = m.match({{1.001F, 0, 0}}, shifted(0.0), kMap);
-  EXPECT_EQ(searches, 1);
-  ASSERT_EQ(moved.size(), 1U);
-  EXPECT_NEAR(moved[0].point.x(), 1.001, 1e-6);
-  // A new solve searches afresh, as does a cloud of another size.
-  m.reset(count_and_match, nullptr, {}, 0.0);
-  m.match({{1, 0, 0}}, shifted(0.0), kMap);
-  EXPECT_EQ(searches, 2);
-  m.match({{1, 0, 0}, {3, 0, 0}}, shifted(0.0), kMap);
-  EXPECT_EQ(searches, 4);
-}
-
-/// search_plane_map, counted.
-MapSearch<PlaneMatch> counted_plane_search(const Eigen::Vector3f& point,
-                                           const Eigen::Vector3f& world, const VoxelNeighbours& map,
-                                           const MapMatchOptions& options) {
-  ++searches;
-  return search_plane_map(point, world, map, options);
-}
-
-/// The kept results are those a new search gives, on a real map: a wavy ground with walls,
-/// queried while the pose creeps as it does between the associations of a solve.
-TEST(CloudMatcher, KeptResultsEqualNewSearchesOnARealMap) {
+/// A wavy ground and a wall, 0.2 m thinning: the shapes a scan meets.
+VoxelNeighbours ground_and_wall() {
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> u(-8.0F, 8.0F);
   std::vector<Eigen::Vector3f> cloud;
   for (int i = 0; i < 20000; ++i) {
     const float x = u(rng), y = u(rng);
-    cloud.emplace_back(x, y, 0.1F * std::sin(x));         // ground
-    cloud.emplace_back(x, 8.0F, 0.2F * (u(rng) + 8.0F));  // a wall
+    cloud.emplace_back(x, y, 0.1F * std::sin(x));
+    cloud.emplace_back(x, 8.0F, 0.2F * (u(rng) + 8.0F));
   }
   VoxelNeighbours map(0.2, 1.0);
   map.insert(cloud, 0);
+  return map;
+}
+
+/// Points on the ground and the wall, and some far above everything (no neighbours).
+std::vector<Eigen::Vector3f> scan_points() {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> u(-7.5F, 7.5F);
   std::vector<Eigen::Vector3f> scan;
   for (int i = 0; i < 500; ++i) scan.emplace_back(u(rng), u(rng), 0.1F);
   for (int i = 0; i < 200; ++i) scan.emplace_back(u(rng), 7.9F, 0.2F * (u(rng) + 8.0F));
-  MapMatchOptions options;
-  options.min_plane_spread = 0.1;
-  CloudMatcher<PlaneMatch> kept;
-  kept.reset(counted_plane_search, nullptr, options, 0.0);
-  searches = 0;
-  int kept_matches = 0;
-  for (int step = 0; step < 6; ++step) {
-    Pose6 pose = Pose6::Zero();
-    pose[pose6::kX] = 0.004 * step;
-    pose[pose6::kYaw] = 0.0003 * step;
-    const std::vector<PlaneMatch> a = kept.match(scan, pose, map);
-    CloudMatcher<PlaneMatch> fresh;
-    fresh.reset(search_plane_map, nullptr, options, 0.0);
-    const std::vector<PlaneMatch> b = fresh.match(scan, pose, map);
-    ASSERT_EQ(a.size(), b.size()) << "step " << step;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      EXPECT_TRUE(a[i].point.isApprox(b[i].point));
-      const double same_side = a[i].normal.dot(b[i].normal) < 0.0 ? -1.0 : 1.0;  // one plane
-      EXPECT_NEAR(same_side * a[i].normal.dot(b[i].normal), 1.0, 1e-9);
-      EXPECT_NEAR(same_side * a[i].offset, b[i].offset, 1e-9);
-    }
-    kept_matches += static_cast<int>(a.size());
+  for (int i = 0; i < 20; ++i) scan.emplace_back(u(rng), u(rng), 30.0F);
+  return scan;
+}
+
+MapMatchOptions plane_options() {
+  MapMatchOptions o;
+  o.min_plane_spread = 0.1;
+  return o;
+}
+
+Pose6 pose_at(double x, double yaw) {
+  Pose6 p = Pose6::Zero();
+  p[pose6::kX] = x;
+  p[pose6::kYaw] = yaw;
+  return p;
+}
+
+CloudMatcher<PlaneMatch> plane_matcher(bool reuse, CloudMatcher<PlaneMatch>::Gate gate = nullptr) {
+  CloudMatcher<PlaneMatch> m;
+  m.reset(fit_plane, gate, plane_options(), reuse);
+  return m;
+}
+
+void expect_same_bits(const std::vector<PlaneMatch>& a, const std::vector<PlaneMatch>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].point, b[i].point);
+    EXPECT_EQ(a[i].normal, b[i].normal);
+    EXPECT_EQ(a[i].offset, b[i].offset);
   }
-  EXPECT_GT(kept_matches, 6 * 500);
-  // And the keeping saved searches: a third of the 6 x 700 at least.
-  EXPECT_LT(searches, 6 * 700 * 2 / 3);
+}
+
+TEST(CloudMatcher, KeptCandidatesGiveWhatNewSearchesGive) {
+  const VoxelNeighbours map = ground_and_wall();
+  const std::vector<Eigen::Vector3f> scan = scan_points();
+  CloudMatcher<PlaneMatch> kept = plane_matcher(true);
+  CloudMatcher<PlaneMatch> fresh = plane_matcher(false);
+  std::size_t matched = 0;
+  // The estimate creeps as it does between associations: millimetres and hundredths of a
+  // degree.
+  for (int step = 0; step < 6; ++step) {
+    const Pose6 pose = pose_at(0.004 * step, 0.0003 * step);
+    const std::vector<PlaneMatch> a = kept.match(scan, pose, map);
+    const std::vector<PlaneMatch> b = fresh.match(scan, pose, map);
+    expect_same_bits(a, b);
+    matched += a.size();
+  }
+  EXPECT_GT(matched, 6U * 650U);  // nearly every ground and wall point, none of those above
+  EXPECT_EQ(fresh.searches(), static_cast<long>(6 * scan.size()));
+  // The kept matcher searched once a point, and again only where its candidates could no
+  // longer be trusted (the points without neighbours search every time).
+  EXPECT_LT(kept.searches(), static_cast<long>(scan.size() + 6 * 20 + 6 * 50));
+}
+
+TEST(CloudMatcher, PointsThatMoveFarSearchAgainAndStillAgree) {
+  const VoxelNeighbours map = ground_and_wall();
+  const std::vector<Eigen::Vector3f> scan = scan_points();
+  CloudMatcher<PlaneMatch> kept = plane_matcher(true);
+  CloudMatcher<PlaneMatch> fresh = plane_matcher(false);
+  kept.match(scan, pose_at(0.0, 0.0), map);
+  const long first = kept.searches();
+  // Half a metre is past any point's kept candidates (0.2 m map spacing).
+  const std::vector<PlaneMatch> a = kept.match(scan, pose_at(0.5, 0.0), map);
+  const std::vector<PlaneMatch> b = fresh.match(scan, pose_at(0.5, 0.0), map);
+  expect_same_bits(a, b);
+  EXPECT_EQ(kept.searches(), 2 * first);
+}
+
+TEST(CloudMatcher, TheGateIsAskedAtEveryPlace) {
+  const VoxelNeighbours map = ground_and_wall();
+  // Accepts a match only while its point lies at x < 0.
+  const auto gate = [](const PlaneMatch&, const Eigen::Vector3f& world, const MapMatchOptions&) {
+    return world.x() < 0.0F;
+  };
+  std::vector<Eigen::Vector3f> scan = scan_points();
+  for (int i = 0; i < 30; ++i) scan.emplace_back(-0.005F, -7.0F + 0.5F * i, 0.1F);  // just left
+  CloudMatcher<PlaneMatch> m = plane_matcher(true, gate);
+  const std::size_t at_zero = m.match(scan, pose_at(0.0, 0.0), map).size();
+  // 1 cm to the right: the candidates are still good, but points that crossed x = 0 drop out.
+  const std::size_t moved = m.match(scan, pose_at(0.01, 0.0), map).size();
+  CloudMatcher<PlaneMatch> fresh = plane_matcher(false, gate);
+  EXPECT_EQ(moved, fresh.match(scan, pose_at(0.01, 0.0), map).size());
+  EXPECT_LE(moved + 20, at_zero);  // the 30 just left of x = 0 crossed it
+}
+
+TEST(CloudMatcher, KeptMatchesTakeTheNewPointAndResetForgetsThem) {
+  const VoxelNeighbours map = ground_and_wall();
+  CloudMatcher<PlaneMatch> m = plane_matcher(true);
+  m.match({{1, 1, 0.1F}}, pose_at(0.0, 0.0), map);
+  // De-skew moves the point a little within a solve: the plane stays, the point follows.
+  const std::vector<PlaneMatch> moved = m.match({{1.001F, 1, 0.1F}}, pose_at(0.0, 0.0), map);
+  EXPECT_EQ(m.searches(), 1);
+  ASSERT_EQ(moved.size(), 1U);
+  EXPECT_NEAR(moved[0].point.x(), 1.001, 1e-6);
+  // A new solve searches afresh, as does a cloud of another size.
+  m.reset(fit_plane, nullptr, plane_options(), true);
+  m.match({{1, 1, 0.1F}}, pose_at(0.0, 0.0), map);
+  EXPECT_EQ(m.searches(), 1);
+  m.match({{1, 1, 0.1F}, {2, 2, 0.1F}}, pose_at(0.0, 0.0), map);
+  EXPECT_EQ(m.searches(), 3);
+}
+
+TEST(CloudMatcher, EdgesKeepTheirLinesExactlyToo) {
+  // Three poles along z, 0.2 m apart vertically, and edge points beside them.
+  std::vector<Eigen::Vector3f> poles;
+  for (int i = 0; i < 40; ++i) {
+    for (const float x : {0.0F, 3.0F, 6.0F}) poles.emplace_back(x, 0.0F, 0.2F * i);
+  }
+  VoxelNeighbours map(0.1, 1.0);
+  map.insert(poles, 0);
+  std::vector<Eigen::Vector3f> scan;
+  for (int i = 0; i < 30; ++i) {
+    for (const float x : {0.05F, 3.05F, 6.05F}) scan.emplace_back(x, 0.05F, 0.25F * i + 0.1F);
+  }
+  MapMatchOptions options;
+  options.max_line_distance = 0.3;
+  CloudMatcher<LineMatch> kept, fresh;
+  kept.reset(fit_edge, near_line, options, true);
+  fresh.reset(fit_edge, near_line, options, false);
+  for (int step = 0; step < 4; ++step) {
+    const Pose6 pose = pose_at(0.003 * step, 0.0);
+    const std::vector<LineMatch> a = kept.match(scan, pose, map);
+    const std::vector<LineMatch> b = fresh.match(scan, pose, map);
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_GT(a.size(), 60U);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].on_line, b[i].on_line);
+      EXPECT_EQ(a[i].direction, b[i].direction);
+    }
+  }
+  EXPECT_LT(kept.searches(), fresh.searches() / 2);
 }
 
 }  // namespace

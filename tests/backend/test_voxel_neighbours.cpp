@@ -57,36 +57,45 @@ TEST(VoxelNeighbours, NearestMatchesBruteForceWithinTheRadius) {
   }
 }
 
-TEST(VoxelNeighbours, NextSquaredDistanceBoundsEveryOtherPoint) {
+TEST(VoxelNeighbours, ExtraCandidatesAndTheBoundCoverEveryOtherPoint) {
   std::mt19937 rng(11);
   const std::vector<Eigen::Vector3f> cloud = random_points(5000, rng, 5.0F);
   const double radius = 1.0;
   VoxelNeighbours map(0.0, radius);
   map.insert(cloud, 0);
-  std::vector<Eigen::Vector3f> near;
-  std::vector<float> sq;
-  int with_next = 0;
+  VoxelNeighbours::Neighbours found;
+  int saw_next = 0;
   for (const Eigen::Vector3f& q : random_points(300, rng, 5.5F)) {
     for (const int k : {5, 10}) {
-      float next_sq = -1.0F;
-      map.nearest(q, k, near, sq, &next_sq);
+      map.nearest(q, k, 3, found);
       const std::vector<float> all = brute_force(cloud, q, static_cast<int>(cloud.size()), 1e9);
-      const auto ku = static_cast<std::size_t>(k);
-      // The (k+1)-th's own distance when the pass that answered saw it; else the squared
-      // radius of that pass (half the radius or the radius).
-      if (sq.size() == ku && all.size() > ku && std::abs(next_sq - all[ku]) < 1e-6F) ++with_next;
-      ASSERT_GT(next_sq, 0.0F);
-      // No point beyond the k returned lies closer than sqrt(next_sq) (to float rounding:
-      // the two sum the squares in different orders).
-      if (all.size() > sq.size()) {
-        EXPECT_GE(all[sq.size()], next_sq * (1.0F - 1e-6F));
+      const std::size_t n = found.points.size();
+      ASSERT_LE(n, static_cast<std::size_t>(k + 3));
+      ASSERT_EQ(found.orders.size(), n);
+      // The returned are the nearest, in order (to float rounding: the brute force sums the
+      // squares in another order).
+      for (std::size_t i = 0; i < n; ++i) {
+        EXPECT_NEAR(found.sq_dists[i], all[i], 1e-6F);
       }
-      if (!sq.empty()) {
-        EXPECT_GE(next_sq, sq.back());
+      // At least k when k lie within the radius.
+      if (all.size() >= static_cast<std::size_t>(k) &&
+          all[static_cast<std::size_t>(k) - 1] < radius * radius * 0.999) {
+        EXPECT_GE(n, static_cast<std::size_t>(k));
+      }
+      // No point not returned lies nearer than sqrt(next_sq).
+      ASSERT_GT(found.next_sq, 0.0F);
+      if (all.size() > n) {
+        EXPECT_GE(all[n], found.next_sq * (1.0F - 1e-6F));
+      }
+      if (n > 0) {
+        EXPECT_GE(found.next_sq, found.sq_dists.back());
+      }
+      if (n == static_cast<std::size_t>(k + 3) && std::abs(found.next_sq - all[n]) < 1e-6F) {
+        ++saw_next;
       }
     }
   }
-  EXPECT_GT(with_next, 300);  // most queries see their (k+1)-th
+  EXPECT_GT(saw_next, 300);  // most queries see the first point beyond the extra ones
 }
 
 TEST(VoxelNeighbours, OnePointPerLeafAndTheNewestKeyframeWins) {

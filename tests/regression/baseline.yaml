@@ -4,15 +4,15 @@
 # legitimate numeric changes (compiler, platform, small algorithm changes): about 35 % of the
 # value, at least 0.25 percentage points, rounded up to 0.05.
 #
-# Measured 2026-12-13 (third session of the day) after scan-to-map matching began to keep a
-# point's map search while the point stays within that search's stable distance (exact: the
-# same neighbours; CloudMatcher), with
+# Measured 2026-12-13 (third session of the day) after scan-to-map matching began to rank
+# each point's kept map candidates again instead of searching, where they provably hold its
+# k nearest (CloudMatcher; the trajectories are byte-identical to searching every time), with
 #   tests/regression/run_gate.sh BUILD
 # demo: full 150 frames, offroad_atv: first 200 frames, both against the simulator's
 # ground-truth poses (alignment origin); kitti_2011_09_26_drive_0005: 154 frames against the
 # OXTS reference eval.reference = ins (configs/hdl64e_kitti.yaml), IMU-to-LiDAR calib applied,
 # alignment origin. Distances: demo 22.358 m, offroad_atv 118.228 m, kitti 71.357 m.
-# They equal, to the digits shown, those of searching every point at every association.
+# They are those of searching every point at every association.
 # Before, with the approximate 1 cm reuse (mapping.reassociate_distance 0.01): demo
 # 0.072/0.083/0.102, offroad_atv 0.297/0.516/2.247, kitti 0.671/0.586/0.574.
 # Before that approximation the figures were today's. gpf on

@@ -1,18 +1,20 @@
 #pragma once
-// The map correspondences of one scan cloud, kept from one association of a scan-to-map solve
-// to the next. After the first solve the estimate moves by millimetres (measured on the
-// simulated campus: median 13 mm in the first solve, 2.3 mm in the second), so most points
-// would find the same k map neighbours again. Each search says how far its point may move
-// with the same neighbours (MapSearch::stable_distance); a point that stays within that
-// distance of where it searched keeps its result, match or no match, and a new search would
-// have given the same. Only the gates that depend on where the point is (an edge's distance
-// to its line) are checked again.
+// The map correspondences of one scan cloud through the associations of a scan-to-map solve.
 //
-// `reuse_distance` adds an approximation on top: a matched point that has moved less than it
-// keeps its match even where a new search might find other neighbours. 0 keeps only what is
-// exact.
+// Between associations the estimate moves by millimetres (measured on the simulated campus:
+// median 13 mm after the first solve, 2.3 mm after the second), far less than the spacing of
+// map points. So each point's search keeps a few more neighbours than the k it needs, and a
+// bound within which no other map point lies. At the next association the point ranks those
+// candidates again from where it now is; when the k-th of them is nearer than any map point
+// left out could be (the bound less the point's move), they are exactly the k nearest, and
+// no search is needed. When they come out in the same order as before, the line or plane is
+// kept too; otherwise it is fitted again from them. Either way the result is, bit for bit,
+// what a new search would give (tests/backend/test_cloud_matcher.cpp, and
+// SolverChoice-style whole-run comparisons with `mapping.reuse_searches: false`).
 #include <Eigen/Core>
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -25,63 +27,148 @@ namespace lidar_slam {
 template <class Match>
 class CloudMatcher {
  public:
-  /// search_edge_map or search_plane_map.
-  using Search = MapSearch<Match> (*)(const Eigen::Vector3f& point, const Eigen::Vector3f& world,
-                                      const VoxelNeighbours& map, const MapMatchOptions& options);
+  /// fit_edge or fit_plane.
+  using Fit = std::optional<Match> (*)(const Eigen::Vector3f& point,
+                                       const std::vector<Eigen::Vector3f>& neighbours,
+                                       const MapMatchOptions& options);
   /// A test of a found match at the point's current place (near_line), or null for none.
   using Gate = bool (*)(const Match& match, const Eigen::Vector3f& world,
                         const MapMatchOptions& options);
 
-  /// Starts a new solve: nothing found yet. The buffers keep their capacity, so a matcher
-  /// kept from frame to frame allocates nothing (per-frame buffers of this size cost a
-  /// tenth of the run in page faults, measured on the simulated campus).
-  void reset(Search search, Gate gate, const MapMatchOptions& options, double reuse_distance) {
-    search_ = search;
+  /// Candidates kept beyond the k needed. Three cover the moves between associations for
+  /// nearly every point (re-searches on the simulated campus: see docs/ALGORITHMS.md).
+  static constexpr int kExtra = 3;
+
+  /// Starts a new solve: nothing found yet. `reuse` false searches every point at every
+  /// association (the reference the reuse must equal). The buffers keep their capacity, so
+  /// a matcher kept from frame to frame allocates nothing (per-frame buffers of this size
+  /// cost a tenth of the run in page faults, measured on the simulated campus).
+  void reset(Fit fit, Gate gate, const MapMatchOptions& options, bool reuse) {
+    fit_ = fit;
     gate_ = gate;
     options_ = options;
-    reuse_ = static_cast<float>(reuse_distance);
-    searched_at_.clear();
-    keep_sq_.clear();
-    found_.clear();
+    reuse_ = reuse;
+    k_ = static_cast<std::size_t>(std::max(options.neighbours, 1));
+    stride_ = k_ + kExtra;
+    kept_.clear();
+    searches_ = 0;
   }
 
   /// The matches of `points` (vehicle frame) at `pose`. Within a solve the cloud must keep its
   /// points, in order (de-skew may move them a little); a cloud of another size starts afresh.
   const std::vector<Match>& match(const std::vector<Eigen::Vector3f>& points, const Pose6& pose,
                                   const VoxelNeighbours& map) {
-    if (points.size() != searched_at_.size()) {
-      searched_at_.assign(points.size(), Eigen::Vector3f::Zero());
-      keep_sq_.assign(points.size(), -1.0F);  // below any squared distance: search
-      found_.assign(points.size(), std::nullopt);
+    if (points.size() != kept_.size()) {
+      kept_.assign(points.size(), Kept{});
+      candidates_.resize(points.size() * stride_);
+      orders_.resize(points.size() * stride_);
+      chosen_.resize(points.size() * k_);
     }
     matches_.clear();
     const PoseTransform to_world(pose);
     for (std::size_t i = 0; i < points.size(); ++i) {
       const Eigen::Vector3f world = to_world(points[i]);
-      if (!((world - searched_at_[i]).squaredNorm() < keep_sq_[i])) {
-        MapSearch<Match> s = search_(points[i], world, map, options_);
-        const float keep = s.match ? std::max(s.stable_distance, reuse_) : s.stable_distance;
-        found_[i] = std::move(s.match);
-        keep_sq_[i] = keep * keep;
-        searched_at_[i] = world;
-      } else if (found_[i]) {
-        found_[i]->point = points[i].cast<double>();
-      }
-      if (found_[i] && (gate_ == nullptr || gate_(*found_[i], world, options_))) {
-        matches_.push_back(*found_[i]);
-      }
+      if (!(reuse_ && rank_again(i, points[i], world))) search(i, points[i], world, map);
+      std::optional<Match>& found = kept_[i].found;
+      if (!found) continue;
+      found->point = points[i].cast<double>();
+      if (gate_ == nullptr || gate_(*found, world, options_)) matches_.push_back(*found);
     }
     return matches_;
   }
 
+  /// Map searches since reset (the rest of the associations ranked kept candidates).
+  long searches() const { return searches_; }
+
  private:
-  Search search_ = nullptr;
+  struct Kept {
+    Eigen::Vector3f searched_at = Eigen::Vector3f::Zero();
+    float bound = -1.0F;      ///< no map point outside the candidates is nearer searched_at
+    std::uint32_t count = 0;  ///< candidates kept
+    bool searched = false;
+    std::optional<Match> found;
+  };
+  struct Ranked {
+    float sq;
+    std::uint32_t order;
+    std::uint32_t slot;
+    bool operator<(const Ranked& o) const { return sq != o.sq ? sq < o.sq : order < o.order; }
+  };
+
+  void search(std::size_t i, const Eigen::Vector3f& point, const Eigen::Vector3f& world,
+              const VoxelNeighbours& map) {
+    ++searches_;
+    map.nearest(world, static_cast<int>(k_), kExtra, near_);
+    Kept& kept = kept_[i];
+    kept.searched_at = world;
+    kept.bound = std::sqrt(near_.next_sq);
+    kept.count = static_cast<std::uint32_t>(near_.points.size());
+    kept.searched = true;
+    std::copy(near_.points.begin(), near_.points.end(), candidates_.begin() + i * stride_);
+    std::copy(near_.orders.begin(), near_.orders.end(), orders_.begin() + i * stride_);
+    if (near_.points.size() < k_ || near_.sq_dists[k_ - 1] >= options_.max_sq_dist) {
+      kept.found.reset();
+      std::fill_n(chosen_.begin() + i * k_, k_, kNone);  // nothing to compare with later
+      return;
+    }
+    std::copy_n(near_.orders.begin(), k_, chosen_.begin() + i * k_);
+    neighbours_.assign(near_.points.begin(), near_.points.begin() + k_);
+    kept.found = fit_(point, neighbours_, options_);
+  }
+
+  /// Finds point i's k nearest among its kept candidates, if they provably are its k nearest
+  /// in the map, and updates its match to what a search would give. False: search.
+  bool rank_again(std::size_t i, const Eigen::Vector3f& point, const Eigen::Vector3f& world) {
+    Kept& kept = kept_[i];
+    if (!kept.searched || kept.count < k_) return false;
+    ranked_.clear();
+    const Eigen::Vector3f* c = candidates_.data() + i * stride_;
+    const std::uint32_t* o = orders_.data() + i * stride_;
+    for (std::uint32_t j = 0; j < kept.count; ++j) {
+      const Ranked r{squared_distance(c[j], world), o[j], j};
+      // Insertion into the k best: the candidates are few.
+      if (ranked_.size() == k_ && !(r < ranked_.back())) continue;
+      if (ranked_.size() < k_) ranked_.push_back(r);
+      std::size_t at = ranked_.size() - 1;
+      for (; at > 0 && r < ranked_[at - 1]; --at) ranked_[at] = ranked_[at - 1];
+      ranked_[at] = r;
+    }
+    // Any map point left out lies at least bound - moved from `world`; 10 um covers rounding.
+    const float moved = (world - kept.searched_at).norm();
+    if (!(std::sqrt(ranked_.back().sq) + moved + 1e-5F < kept.bound)) return false;
+    std::uint32_t* chosen = chosen_.data() + i * k_;
+    if (ranked_.back().sq >= options_.max_sq_dist) {  // the k-th is past the gate
+      kept.found.reset();
+      std::fill_n(chosen, k_, kNone);
+      return true;
+    }
+    bool same = true;
+    for (std::size_t j = 0; j < k_; ++j) same = same && chosen[j] == ranked_[j].order;
+    if (same) return true;  // the same points in the same order: the same fit
+    neighbours_.clear();
+    for (std::size_t j = 0; j < k_; ++j) {
+      chosen[j] = ranked_[j].order;
+      neighbours_.push_back(c[ranked_[j].slot]);
+    }
+    kept.found = fit_(point, neighbours_, options_);
+    return true;
+  }
+
+  static constexpr std::uint32_t kNone = ~std::uint32_t{0};  ///< no neighbours chosen
+
+  Fit fit_ = nullptr;
   Gate gate_ = nullptr;
   MapMatchOptions options_;
-  float reuse_ = 0.0F;
-  std::vector<Eigen::Vector3f> searched_at_;  ///< world position at each point's last search
-  std::vector<float> keep_sq_;  ///< squared move within which that search's result holds
-  std::vector<std::optional<Match>> found_;
+  bool reuse_ = true;
+  std::size_t k_ = 1, stride_ = 1 + kExtra;
+  long searches_ = 0;
+  std::vector<Kept> kept_;
+  std::vector<Eigen::Vector3f> candidates_;  ///< stride_ a point: its last search's candidates
+  std::vector<std::uint32_t> orders_;        ///< their map insertion orders
+  std::vector<std::uint32_t> chosen_;        ///< k_ a point: the orders its match was fitted to
+  std::vector<Ranked> ranked_;
+  std::vector<Eigen::Vector3f> neighbours_;
+  VoxelNeighbours::Neighbours near_;
   std::vector<Match> matches_;
 };
 

@@ -60,27 +60,18 @@ struct MapMatchOptions {
   double max_line_distance = 0.0;
 };
 
-/// What one map search found for a scan point: the match its k nearest map points give (none
-/// when they lie beyond the gate or form no line or plane), and how far the point may move
-/// before a new search could find other neighbours. Within `stable_distance` of the place
-/// searched, the same k points are the nearest and pass the gate, so a new search would fit
-/// the same line or plane: the match can be kept exactly (CloudMatcher). 0 when there was no
-/// full neighbourhood.
-template <class Match>
-struct MapSearch {
-  std::optional<Match> match;
-  float stable_distance = 0.0F;
-};
-
-/// LOAM scan-to-map edge of the scan point `point` (vehicle frame), placed at `world` by the
-/// current estimate: its k nearest map points, accepted when they form a line. The
-/// max_line_distance gate depends on where the point is and is left to `near_line`.
-MapSearch<LineMatch> search_edge_map(const Eigen::Vector3f& point, const Eigen::Vector3f& world,
-                                     const VoxelNeighbours& map, const MapMatchOptions& options);
+/// LOAM's scan-to-map edge of the scan point `point` (vehicle frame): the line through its k
+/// nearest map points (`neighbours`, nearest first), when they form one. The gates on the
+/// neighbourhood (k of them, within max_sq_dist) are CloudMatcher's; the max_line_distance
+/// gate depends on where the point is and is `near_line`'s.
+std::optional<LineMatch> fit_edge(const Eigen::Vector3f& point,
+                                  const std::vector<Eigen::Vector3f>& neighbours,
+                                  const MapMatchOptions& options);
 /// Whether `world` lies within options.max_line_distance of the line (always, when 0).
 bool near_line(const LineMatch& line, const Eigen::Vector3f& world, const MapMatchOptions& options);
-/// LOAM scan-to-map plane of `point`, the same way: accepted when its neighbours fit a plane.
-MapSearch<PlaneMatch> search_plane_map(const Eigen::Vector3f& point, const Eigen::Vector3f& world,
-                                       const VoxelNeighbours& map, const MapMatchOptions& options);
+/// LOAM's scan-to-map plane of `point`, the same way: when its neighbours fit a plane.
+std::optional<PlaneMatch> fit_plane(const Eigen::Vector3f& point,
+                                    const std::vector<Eigen::Vector3f>& neighbours,
+                                    const MapMatchOptions& options);
 
 }  // namespace lidar_slam

@@ -19,6 +19,13 @@
 
 namespace lidar_slam {
 
+/// The squared distance VoxelNeighbours ranks points by, summed in this order, so that a
+/// caller ranking its points again gets the same floats.
+inline float squared_distance(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
+  const float dx = a.x() - b.x(), dy = a.y() - b.y(), dz = a.z() - b.z();
+  return dx * dx + dy * dy + dz * dz;
+}
+
 class VoxelNeighbours {
  public:
   VoxelNeighbours() = default;
@@ -30,12 +37,24 @@ class VoxelNeighbours {
   /// Removes the points `owner` still holds (those not replaced by a newer keyframe).
   void remove(const std::vector<Eigen::Vector3f>& points, int owner);
 
+  /// What a search found around a query point, nearest first.
+  struct Neighbours {
+    std::vector<Eigen::Vector3f> points;
+    std::vector<float> sq_dists;        ///< squared_distance to the query
+    std::vector<std::uint32_t> orders;  ///< each point's insertion sequence, the tie-break
+    /// No other map point lies closer than sqrt(next_sq) to the query: the distance of the
+    /// first point not returned, or the radius searched when there was none within it.
+    float next_sq = 0.0F;
+  };
+
+  /// The k + extra nearest points within `radius` of q, nearest first; fewer when fewer lie
+  /// within. The first k are found exactly as nearest() finds them; the extra ones, with
+  /// next_sq, let a caller find the k nearest of a point near q again without a search
+  /// (CloudMatcher). At least k are returned when k lie within the radius.
+  void nearest(const Eigen::Vector3f& q, int k, int extra, Neighbours& out) const;
   /// The k nearest points within `radius` of q, nearest first; fewer when fewer lie within.
-  /// `next_sq`, when given, receives a squared distance within which no other map point lies:
-  /// the (k+1)-th point's, or the squared radius searched when no (k+1)-th was found. It tells
-  /// how far q may move with the same k nearest (CloudMatcher).
   void nearest(const Eigen::Vector3f& q, int k, std::vector<Eigen::Vector3f>& points,
-               std::vector<float>& sq_dists, float* next_sq = nullptr) const;
+               std::vector<float>& sq_dists) const;
 
   std::size_t size() const { return size_; }
   double radius() const { return radius_; }

@@ -79,14 +79,11 @@ struct MappingOptions {
   /// 0.50 %; KITTI 0005: 0.614 % against 0.577 %).
   int max_iterations = 6;
   int reassociate_every = 2;  ///< LM iterations between map correspondence searches
-  /// At a re-association a scan point keeps what its last map search found while it stays
-  /// within that search's stable distance (CloudMatcher): a new search would find the same
-  /// neighbours, so this is exact, and it saves a third of the searches on the simulated
-  /// campus. This key, in metres, adds an approximation: a matched point that has moved less
-  /// than it keeps its line or plane even where a new search might differ. 0 (the default)
-  /// keeps only what is exact; 1 cm was 4 % faster, but moved the offroad_atv drift over
-  /// 1000 frames from 0.50 to 0.63 %.
-  double reassociate_distance = 0.0;
+  /// At a re-association a scan point ranks the map candidates of its last search again
+  /// instead of searching, whenever they provably hold its k nearest (CloudMatcher): the
+  /// results are the same bits, in about half the time of searching (the simulated campus).
+  /// false searches every point at every association, to check exactly that.
+  bool reuse_searches = true;
   int min_residuals = 50;
   double degeneracy_eigenvalue = 100.0;
   /// Minimiser of each association: normal_equations (the default: the same
@@ -117,8 +114,7 @@ void visit(V& v, MappingOptions& o) {
   v.field("max_iterations", o.max_iterations, "scan-to-map iterations", 1.0, 1000.0);
   v.field("reassociate_every", o.reassociate_every, "iterations between re-association", 1.0,
           1000.0);
-  v.field("reassociate_distance", o.reassociate_distance,
-          "metres, approximate match reuse on top of the exact (0: exact only)", 0.0, 100.0);
+  v.field("reuse_searches", o.reuse_searches, "rank kept map candidates again (same results)");
   v.field("min_residuals", o.min_residuals, "fewer residuals skip the update", 0.0, 1e6);
   v.field("degeneracy_eigenvalue", o.degeneracy_eigenvalue, "weak-direction threshold", 0.0, 1e9);
   v.field("solver", o.solver, "ceres | normal_equations");
