@@ -100,7 +100,12 @@ Linearisation linearise(const Pose6& x, const std::vector<LineMatch>& lines,
     const double s = r * r;
     const double w = loss.slope(s);
     l.cost += loss.rho(s);
-    l.normal.selfadjointView<Eigen::Upper>().rankUpdate(j, w);
+    // By hand: Eigen's rankUpdate of one 6-vector goes through its general product code
+    // and cost a third of the plane loop.
+    for (int a = 0; a < 6; ++a) {
+      const double wa = w * j[a];
+      for (int b = a; b < 6; ++b) l.normal(a, b) += wa * j[b];
+    }
     l.gradient.noalias() += (w * r) * j;
   }
   l.normal.triangularView<Eigen::StrictlyLower>() = l.normal.transpose();
