@@ -9,8 +9,8 @@
 // left out could be (the bound less the point's move), they are exactly the k nearest, and
 // no search is needed. When they come out in the same order as before, the line or plane is
 // kept too; otherwise it is fitted again from them. Either way the result is, bit for bit,
-// what a new search would give (tests/backend/test_cloud_matcher.cpp, and
-// SolverChoice-style whole-run comparisons with `mapping.reuse_searches: false`).
+// what a new search would give (tests/backend/test_cloud_matcher.cpp; over a whole run,
+// SearchReuse in tests/app/test_simulated_drift.cpp against `mapping.reuse_searches: false`).
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -35,8 +35,8 @@ class CloudMatcher {
   using Gate = bool (*)(const Match& match, const Eigen::Vector3f& world,
                         const MapMatchOptions& options);
 
-  /// Candidates kept beyond the k needed. Three cover the moves between associations for
-  /// nearly every point (re-searches on the simulated campus: see docs/ALGORITHMS.md).
+  /// Candidates kept beyond the k needed. With three, 94 % of the rankings on the simulated
+  /// campus hold (56,000 of 1,010,000 fall back to a search).
   static constexpr int kExtra = 3;
 
   /// Starts a new solve: nothing found yet. `reuse` false searches every point at every

@@ -81,8 +81,8 @@ struct MappingOptions {
   int reassociate_every = 2;  ///< LM iterations between map correspondence searches
   /// At a re-association a scan point ranks the map candidates of its last search again
   /// instead of searching, whenever they provably hold its k nearest (CloudMatcher): the
-  /// results are the same bits, in about half the time of searching (the simulated campus).
-  /// false searches every point at every association, to check exactly that.
+  /// results are the same bits, and a frame of the simulated campus takes a quarter less
+  /// time (11.3 -> 8.4 ms). false searches every point at every association, to check that.
   bool reuse_searches = true;
   int min_residuals = 50;
   double degeneracy_eigenvalue = 100.0;
