@@ -35,14 +35,15 @@ Neighbourhood analyse(const std::vector<Eigen::Vector3f>& points) {
 }  // namespace
 
 std::vector<LineMatch> match_edges_scan(const FeatureCloud& edges, const Pose6& guess,
-                                        const FeatureIndex& last_edges,
-                                        const ScanMatchOptions& options) {
+                                        FeatureSearches& last, const ScanMatchOptions& options) {
+  const FeatureIndex& last_edges = last.index();
   std::vector<LineMatch> matches;
   std::vector<int> idx;
   std::vector<float> sq;
   const PoseTransform to_last(guess);
-  for (const FeaturePoint& f : edges) {
-    last_edges.nearest(to_last(f.p), options.candidates, idx, sq);
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const FeaturePoint& f = edges[i];
+    last.nearest(i, to_last(f.p), idx, sq);
     if (idx.empty() || sq[0] >= options.max_sq_dist) continue;
     const int a = idx[0];
     const int ring = last_edges.row(a);
@@ -64,14 +65,15 @@ std::vector<LineMatch> match_edges_scan(const FeatureCloud& edges, const Pose6& 
 }
 
 std::vector<PlaneMatch> match_planes_scan(const FeatureCloud& flats, const Pose6& guess,
-                                          const FeatureIndex& last_surfaces,
-                                          const ScanMatchOptions& options) {
+                                          FeatureSearches& last, const ScanMatchOptions& options) {
+  const FeatureIndex& last_surfaces = last.index();
   std::vector<PlaneMatch> matches;
   std::vector<int> idx;
   std::vector<float> sq;
   const PoseTransform to_last(guess);
-  for (const FeaturePoint& f : flats) {
-    last_surfaces.nearest(to_last(f.p), options.candidates, idx, sq);
+  for (std::size_t i = 0; i < flats.size(); ++i) {
+    const FeaturePoint& f = flats[i];
+    last.nearest(i, to_last(f.p), idx, sq);
     if (idx.empty() || sq[0] >= options.max_sq_dist) continue;
     const int a = idx[0];
     const int ring = last_surfaces.row(a);

@@ -1,6 +1,8 @@
 #include "lidar_slam/backend/feature_index.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace lidar_slam {
 
@@ -53,6 +55,58 @@ void FeatureIndex::nearest(const Eigen::Vector3f& q, int k, std::vector<int>& in
   flann::Matrix<int> index_out(indices.data(), 1, n);
   flann::Matrix<float> dist_out(sq_dists.data(), 1, n);
   tree_->knnSearch(queries, index_out, dist_out, n, flann::SearchParams(-1, 0.0F, true));
+}
+
+FeatureSearches::FeatureSearches(const FeatureIndex& index, std::size_t points, int k, bool reuse)
+    : index_(index),
+      k_(static_cast<std::size_t>(std::max(k, 0))),
+      stride_(k_ + kExtra),
+      reuse_(reuse),
+      searched_at_(points, Eigen::Vector3f::Zero()),
+      bound_(points, -1.0F),
+      count_(points, 0),
+      kept_(points * stride_, 0) {}
+
+void FeatureSearches::nearest(std::size_t i, const Eigen::Vector3f& q, std::vector<int>& indices,
+                              std::vector<float>& sq_dists) {
+  if (reuse_ && bound_[i] >= 0.0F && q.allFinite()) {
+    const int* kept = kept_.data() + i * stride_;
+    ranked_.clear();
+    for (int j = 0; j < count_[i]; ++j) {
+      const Eigen::Vector3f& p = index_.point(kept[j]);
+      // FLANN's L2_Simple sums the squares of (q - p) in this order: the same floats.
+      const float dx = q.x() - p.x(), dy = q.y() - p.y(), dz = q.z() - p.z();
+      ranked_.emplace_back(dx * dx + dy * dy + dz * dz, kept[j]);
+    }
+    const std::size_t n = std::min(k_, ranked_.size());
+    std::partial_sort(ranked_.begin(), ranked_.begin() + static_cast<std::ptrdiff_t>(n),
+                      ranked_.end());
+    // A point not kept lies at least bound - moved from q; 10 um covers rounding. With every
+    // index point kept (a small cloud), the bound is infinite.
+    const float moved = (q - searched_at_[i]).norm();
+    if (n == 0 || std::sqrt(ranked_[n - 1].first) + moved + 1e-5F < bound_[i]) {
+      indices.clear();
+      sq_dists.clear();
+      for (std::size_t j = 0; j < n; ++j) {
+        sq_dists.push_back(ranked_[j].first);
+        indices.push_back(ranked_[j].second);
+      }
+      return;
+    }
+  }
+  ++searches_;
+  index_.nearest(q, static_cast<int>(stride_ + 1), indices, sq_dists);
+  const std::size_t found = indices.size();
+  if (reuse_ && q.allFinite()) {
+    searched_at_[i] = q;
+    const std::size_t keep = std::min(found, stride_);
+    count_[i] = static_cast<int>(keep);
+    std::copy_n(indices.begin(), keep, kept_.begin() + static_cast<std::ptrdiff_t>(i * stride_));
+    bound_[i] =
+        found > stride_ ? std::sqrt(sq_dists[stride_]) : std::numeric_limits<float>::infinity();
+  }
+  indices.resize(std::min(found, k_));
+  sq_dists.resize(indices.size());
 }
 
 }  // namespace lidar_slam

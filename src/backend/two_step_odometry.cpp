@@ -93,13 +93,16 @@ OdometryResult TwoStepOdometry::estimate(const Features& features,
       result.kept_prior = true;
       result.motion = to_isometry(start);
     } else {
-      const StepOutcome ground =
-          run_step(start, {pose6::kRoll, pose6::kPitch, pose6::kZ}, options_, [&](const Pose6& x) {
-            return match_planes_scan(features.flat, x, last_surfaces_, match);
-          });
+      FeatureSearches surfaces(last_surfaces_, features.flat.size(), match.candidates,
+                               options_.reuse_searches);
+      FeatureSearches edge_lines(last_edges_, features.sharp.size(), match.candidates,
+                                 options_.reuse_searches);
+      const StepOutcome ground = run_step(
+          start, {pose6::kRoll, pose6::kPitch, pose6::kZ}, options_,
+          [&](const Pose6& x) { return match_planes_scan(features.flat, x, surfaces, match); });
       const StepOutcome edges = run_step(
           ground.pose, {pose6::kYaw, pose6::kX, pose6::kY}, options_,
-          [&](const Pose6& x) { return match_edges_scan(features.sharp, x, last_edges_, match); });
+          [&](const Pose6& x) { return match_edges_scan(features.sharp, x, edge_lines, match); });
       result.plane_residuals = ground.residuals;
       result.edge_residuals = edges.residuals;
       result.weak_directions = ground.weak_directions + edges.weak_directions;

@@ -157,13 +157,15 @@ std::string file_text(const fs::path& path) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-// Scan-to-map matching ranks each point's kept map candidates again instead of searching
-// whenever they provably hold its k nearest (CloudMatcher). That must change nothing: the
-// trajectory is byte for byte the one of searching every point at every association.
+// Odometry and scan-to-map matching rank each point's kept candidates again instead of
+// searching whenever they provably hold its nearest (FeatureSearches, CloudMatcher). That
+// must change nothing: the trajectory is byte for byte the one of searching every point at
+// every association.
 TEST(SearchReuse, RankingKeptCandidatesGivesTheTrajectoryOfSearchingEveryTime) {
   const fs::path seq = simulate("campus_slopes", 200);
+  // odometry.reuse_searches and mapping.reuse_searches
   const fs::path searching =
-      config_with(seq, "reuse_searches: true", "reuse_searches: false", 1, "_searching");
+      config_with(seq, "reuse_searches: true", "reuse_searches: false", 2, "_searching");
   const std::string reused = file_text(run(seq, "refined") / "trajectory.kitti");
   const std::string searched =
       file_text(run(seq, "refined", searching, "_searching") / "trajectory.kitti");

@@ -33,15 +33,14 @@ struct ScanMatchOptions {
 };
 
 /// LOAM scan-to-scan edges: a = nearest previous edge point, b = nearest one on a different
-/// ring within the window. `guess` maps the current scan into the previous one.
+/// ring within the window. `guess` maps the current scan into the previous one; `last` holds
+/// the previous edges' k-d tree and the searches of `edges`' points (options.candidates each).
 std::vector<LineMatch> match_edges_scan(const FeatureCloud& edges, const Pose6& guess,
-                                        const FeatureIndex& last_edges,
-                                        const ScanMatchOptions& options);
+                                        FeatureSearches& last, const ScanMatchOptions& options);
 /// LOAM scan-to-scan planes: a = nearest previous surface point, b = nearest on the same ring,
 /// c = nearest on a different ring within the window.
 std::vector<PlaneMatch> match_planes_scan(const FeatureCloud& flats, const Pose6& guess,
-                                          const FeatureIndex& last_surfaces,
-                                          const ScanMatchOptions& options);
+                                          FeatureSearches& last, const ScanMatchOptions& options);
 
 struct MapMatchOptions {
   int neighbours = 5;            ///< k of the k-NN search (LOAM: 5)

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "lidar_slam/frontend/features.h"
@@ -38,6 +39,38 @@ class FeatureIndex {
   std::vector<int> rows_;
   std::vector<float> coordinates_;  // n x 3, row-major, what FLANN indexes
   std::unique_ptr<flann::Index<flann::L2_Simple<float>>> tree_;
+};
+
+/// The k-nearest searches of one cloud's points in a FeatureIndex through the associations of
+/// an odometry step, kept as CloudMatcher keeps map searches: each search takes kExtra more
+/// neighbours than asked and the distance of the next one as a bound, and a point that has
+/// moved less than the margin this leaves ranks its kept neighbours again instead of
+/// searching. The answer is the search's: the same points in the same order (ties between
+/// equal distances, which FLANN orders by discovery, are put in index order).
+class FeatureSearches {
+ public:
+  static constexpr int kExtra = 3;
+
+  /// Searches of `points` cloud points for their `k` nearest in `index`; `reuse` false
+  /// searches every time.
+  FeatureSearches(const FeatureIndex& index, std::size_t points, int k, bool reuse);
+
+  const FeatureIndex& index() const { return index_; }
+  /// The k nearest of `q`, where point `i` of the cloud now lies, nearest first.
+  void nearest(std::size_t i, const Eigen::Vector3f& q, std::vector<int>& indices,
+               std::vector<float>& sq_dists);
+  long searches() const { return searches_; }
+
+ private:
+  const FeatureIndex& index_;
+  std::size_t k_, stride_;
+  bool reuse_;
+  long searches_ = 0;
+  std::vector<Eigen::Vector3f> searched_at_;
+  std::vector<float> bound_;  ///< no index point outside the kept ones is nearer; -1: none
+  std::vector<int> count_;    ///< kept neighbours of each point
+  std::vector<int> kept_;     ///< stride_ a point
+  std::vector<std::pair<float, int>> ranked_;
 };
 
 }  // namespace lidar_slam

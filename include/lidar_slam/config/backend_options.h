@@ -20,6 +20,10 @@ struct OdometryOptions {
   /// written on the 6x6 normal equations, which takes the same steps (test_pose_solver) at
   /// about half the odometry's time; or ceres itself.
   std::string solver = "normal_equations";
+  /// At a re-association a point ranks the k-d tree neighbours kept from its last search
+  /// again instead of searching, when they provably hold its nearest (FeatureSearches): the
+  /// same correspondences. false searches every time.
+  bool reuse_searches = true;
 };
 
 template <class V>
@@ -34,6 +38,7 @@ void visit(V& v, OdometryOptions& o) {
   v.field("robust_loss", o.robust_loss, "none | huber | cauchy");
   v.field("robust_loss_scale", o.robust_loss_scale, "metres", 0.0, 100.0);
   v.field("solver", o.solver, "ceres | normal_equations");
+  v.field("reuse_searches", o.reuse_searches, "rank kept k-d tree neighbours again (same results)");
 }
 
 struct MappingOptions {
