@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "lidar_slam/backend/nearest_ranking.h"
+
 namespace lidar_slam {
 
 FeatureIndex::FeatureIndex(const FeatureCloud& cloud) {
@@ -73,18 +75,12 @@ void FeatureSearches::nearest(std::size_t i, const Eigen::Vector3f& q, std::vect
     const int* kept = kept_.data() + i * stride_;
     ranked_.clear();
     for (int j = 0; j < count_[i]; ++j) {
-      const Eigen::Vector3f& p = index_.point(kept[j]);
-      // FLANN's L2_Simple sums the squares of (q - p) in this order: the same floats.
-      const float dx = q.x() - p.x(), dy = q.y() - p.y(), dz = q.z() - p.z();
-      ranked_.emplace_back(dx * dx + dy * dy + dz * dz, kept[j]);
+      // (q - p), as FLANN's L2_Simple computes it: the same floats.
+      insert_best(ranked_, {squared_distance(q, index_.point(kept[j])), kept[j]}, k_);
     }
-    const std::size_t n = std::min(k_, ranked_.size());
-    std::partial_sort(ranked_.begin(), ranked_.begin() + static_cast<std::ptrdiff_t>(n),
-                      ranked_.end());
-    // A point not kept lies at least bound - moved from q; 10 um covers rounding. With every
-    // index point kept (a small cloud), the bound is infinite.
-    const float moved = (q - searched_at_[i]).norm();
-    if (n == 0 || std::sqrt(ranked_[n - 1].first) + moved + 1e-5F < bound_[i]) {
+    const std::size_t n = ranked_.size();
+    // With every index point kept (a small cloud), the bound is infinite.
+    if (n == 0 || still_nearest(ranked_.back().first, (q - searched_at_[i]).norm(), bound_[i])) {
       indices.clear();
       sq_dists.clear();
       for (std::size_t j = 0; j < n; ++j) {
@@ -95,7 +91,8 @@ void FeatureSearches::nearest(std::size_t i, const Eigen::Vector3f& q, std::vect
     }
   }
   ++searches_;
-  index_.nearest(q, static_cast<int>(stride_ + 1), indices, sq_dists);
+  // Reusing needs the kept ones and the next one's distance; searching every time, k.
+  index_.nearest(q, static_cast<int>(reuse_ ? stride_ + 1 : k_), indices, sq_dists);
   const std::size_t found = indices.size();
   if (reuse_ && q.allFinite()) {
     searched_at_[i] = q;

@@ -94,8 +94,7 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& query, int k, int extra,
   out.orders.clear();
   out.next_sq = 0.0F;
   if (k <= 0 || !query.allFinite() || size_ == 0) return;
-  // The k + extra + 1 best so far, sorted (the last one only bounds next_sq); they are few
-  // (5 to 15), so insertion beats a heap.
+  // The k + extra + 1 best so far, sorted (the last one only bounds next_sq).
   thread_local std::vector<Candidate> best;
   struct Inside {
     float sq;
@@ -139,12 +138,7 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& query, int k, int extra,
           }
           for (std::size_t j = 0; j < m; ++j) {
             const Entry& e = entries[inside[j].index];
-            const Candidate c{inside[j].sq, e.order, &e.p};
-            if (best.size() == limit && !(c < best.back())) continue;
-            if (best.size() < limit) best.push_back(c);
-            std::size_t i = best.size() - 1;
-            for (; i > 0 && c < best[i - 1]; --i) best[i] = best[i - 1];
-            best[i] = c;
+            insert_best(best, Candidate{inside[j].sq, e.order, &e.p}, limit);
           }
         }
       }

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "lidar_slam/backend/correspondences.h"
+#include "lidar_slam/backend/nearest_ranking.h"
 #include "lidar_slam/backend/pose6.h"
 #include "lidar_slam/backend/voxel_neighbours.h"
 
@@ -83,9 +84,9 @@ class CloudMatcher {
  private:
   struct Kept {
     Eigen::Vector3f searched_at = Eigen::Vector3f::Zero();
-    float bound = -1.0F;      ///< no map point outside the candidates is nearer searched_at
+    float bound = -1.0F;      ///< no map point outside the candidates is nearer searched_at;
+                              ///< -1 before the first search
     std::uint32_t count = 0;  ///< candidates kept
-    bool searched = false;
     std::optional<Match> found;
   };
   struct Ranked {
@@ -103,7 +104,6 @@ class CloudMatcher {
     kept.searched_at = world;
     kept.bound = std::sqrt(near_.next_sq);
     kept.count = static_cast<std::uint32_t>(near_.points.size());
-    kept.searched = true;
     std::copy(near_.points.begin(), near_.points.end(), candidates_.begin() + i * stride_);
     std::copy(near_.orders.begin(), near_.orders.end(), orders_.begin() + i * stride_);
     if (near_.points.size() < k_ || near_.sq_dists[k_ - 1] >= options_.max_sq_dist) {
@@ -120,22 +120,16 @@ class CloudMatcher {
   /// in the map, and updates its match to what a search would give. False: search.
   bool rank_again(std::size_t i, const Eigen::Vector3f& point, const Eigen::Vector3f& world) {
     Kept& kept = kept_[i];
-    if (!kept.searched || kept.count < k_) return false;
+    if (kept.bound < 0.0F || kept.count < k_) return false;
     ranked_.clear();
     const Eigen::Vector3f* c = candidates_.data() + i * stride_;
     const std::uint32_t* o = orders_.data() + i * stride_;
     for (std::uint32_t j = 0; j < kept.count; ++j) {
-      const Ranked r{squared_distance(c[j], world), o[j], j};
-      // Insertion into the k best: the candidates are few.
-      if (ranked_.size() == k_ && !(r < ranked_.back())) continue;
-      if (ranked_.size() < k_) ranked_.push_back(r);
-      std::size_t at = ranked_.size() - 1;
-      for (; at > 0 && r < ranked_[at - 1]; --at) ranked_[at] = ranked_[at - 1];
-      ranked_[at] = r;
+      insert_best(ranked_, Ranked{squared_distance(c[j], world), o[j], j}, k_);
     }
-    // Any map point left out lies at least bound - moved from `world`; 10 um covers rounding.
-    const float moved = (world - kept.searched_at).norm();
-    if (!(std::sqrt(ranked_.back().sq) + moved + 1e-5F < kept.bound)) return false;
+    if (!still_nearest(ranked_.back().sq, (world - kept.searched_at).norm(), kept.bound)) {
+      return false;
+    }
     std::uint32_t* chosen = chosen_.data() + i * k_;
     if (ranked_.back().sq >= options_.max_sq_dist) {  // the k-th is past the gate
       kept.found.reset();

@@ -16,15 +16,9 @@
 #include <vector>
 
 #include "lidar_slam/backend/cell_table.h"
+#include "lidar_slam/backend/nearest_ranking.h"
 
 namespace lidar_slam {
-
-/// The squared distance VoxelNeighbours ranks points by, summed in this order, so that a
-/// caller ranking its points again gets the same floats.
-inline float squared_distance(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
-  const float dx = a.x() - b.x(), dy = a.y() - b.y(), dz = a.z() - b.z();
-  return dx * dx + dy * dy + dz * dz;
-}
 
 class VoxelNeighbours {
  public:
