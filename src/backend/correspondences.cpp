@@ -1,34 +1,42 @@
 #include "lidar_slam/backend/correspondences.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
+#include "lidar_slam/backend/symmetric_eigen3.h"
+
 namespace lidar_slam {
 namespace {
 
+/// Mean and covariance of a few map points, in double: world coordinates of hundreds of metres
+/// leave floats too few digits for spreads of centimetres.
 struct Neighbourhood {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  Eigen::Vector3d eigenvalues;   // ascending
-  Eigen::Matrix3d eigenvectors;  // columns, matching eigenvalues
+  Eigen::Matrix3d covariance;  ///< lower triangle only
 };
 
 Neighbourhood analyse(const std::vector<Eigen::Vector3f>& points) {
   Neighbourhood n;
   for (const Eigen::Vector3f& p : points) n.centroid += p.cast<double>();
   n.centroid /= static_cast<double>(points.size());
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  double xx = 0.0, yx = 0.0, zx = 0.0, yy = 0.0, zy = 0.0, zz = 0.0;
   for (const Eigen::Vector3f& p : points) {
     const Eigen::Vector3d d = p.cast<double>() - n.centroid;
-    covariance += d * d.transpose();
+    xx += d.x() * d.x();
+    yx += d.y() * d.x();
+    zx += d.z() * d.x();
+    yy += d.y() * d.y();
+    zy += d.z() * d.y();
+    zz += d.z() * d.z();
   }
-  covariance /= static_cast<double>(points.size());
-  // The closed-form 3x3 solution: a third of the time of the iterative one.
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
-  solver.computeDirect(covariance);
-  n.eigenvalues = solver.eigenvalues();
-  n.eigenvectors = solver.eigenvectors();
+  const double inv = 1.0 / static_cast<double>(points.size());
+  n.covariance(0, 0) = xx * inv;
+  n.covariance(1, 0) = yx * inv;
+  n.covariance(2, 0) = zx * inv;
+  n.covariance(1, 1) = yy * inv;
+  n.covariance(2, 1) = zy * inv;
+  n.covariance(2, 2) = zz * inv;
   return n;
 }
 
@@ -99,8 +107,9 @@ std::optional<LineMatch> fit_edge(const Eigen::Vector3f& point,
                                   const std::vector<Eigen::Vector3f>& neighbours,
                                   const MapMatchOptions& options) {
   const Neighbourhood n = analyse(neighbours);
-  if (n.eigenvalues[2] <= options.line_ratio * n.eigenvalues[1]) return std::nullopt;  // no line
-  return LineMatch{point.cast<double>(), n.centroid, n.eigenvectors.col(2)};
+  const std::optional<ExtremeEigenpair> axis = largest_eigenpair(n.covariance);
+  if (!axis || axis->values[2] <= options.line_ratio * axis->values[1]) return std::nullopt;
+  return LineMatch{point.cast<double>(), n.centroid, axis->vector};
 }
 
 bool near_line(const LineMatch& line, const Eigen::Vector3f& world,
@@ -116,9 +125,10 @@ std::optional<PlaneMatch> fit_plane(const Eigen::Vector3f& point,
   // A PCA fit rather than LOAM's n.x = -1 least squares, which breaks down for planes that
   // pass near the map origin.
   const Neighbourhood n = analyse(neighbours);
-  if (n.eigenvalues[1] < options.min_plane_spread * n.eigenvalues[2])
-    return std::nullopt;  // a line
-  const Eigen::Vector3d normal = n.eigenvectors.col(0);
+  const std::optional<ExtremeEigenpair> axis = smallest_eigenpair(n.covariance);
+  // No normal (points all alike, or spread equally in every direction), or a line.
+  if (!axis || axis->values[1] < options.min_plane_spread * axis->values[2]) return std::nullopt;
+  const Eigen::Vector3d& normal = axis->vector;
   const double offset = -normal.dot(n.centroid);
   for (const Eigen::Vector3f& m : neighbours) {
     if (std::abs(normal.dot(m.cast<double>()) + offset) > options.plane_tolerance) {

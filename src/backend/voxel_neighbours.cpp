@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace lidar_slam {
 namespace {
 
@@ -28,6 +32,45 @@ struct Candidate {
 };
 
 }  // namespace
+
+std::size_t VoxelNeighbours::within(const Entry* entries, std::size_t n, const Eigen::Vector3f& q,
+                                    float max_sq, Inside* inside) {
+  std::size_t m = 0;
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  // Four entries at a time: their 16 bytes transposed into x, y, z (and order) lanes. The
+  // arithmetic is squared_distance's, in its order and without fused operations, so the
+  // distances are the scalar loop's floats.
+  static_assert(sizeof(Entry) == 4 * sizeof(float), "an entry fills one SSE register");
+  const __m128 qx = _mm_set1_ps(q.x()), qy = _mm_set1_ps(q.y()), qz = _mm_set1_ps(q.z());
+  const __m128 limit = _mm_set1_ps(max_sq);
+  alignas(16) float lanes[4];
+  for (; i + 4 <= n; i += 4) {
+    const auto* f = reinterpret_cast<const float*>(entries + i);
+    __m128 x = _mm_loadu_ps(f), y = _mm_loadu_ps(f + 4), z = _mm_loadu_ps(f + 8),
+           o = _mm_loadu_ps(f + 12);
+    _MM_TRANSPOSE4_PS(x, y, z, o);
+    const __m128 dx = _mm_sub_ps(x, qx), dy = _mm_sub_ps(y, qy), dz = _mm_sub_ps(z, qz);
+    const __m128 d =
+        _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+    const int hit = _mm_movemask_ps(_mm_cmple_ps(d, limit));
+    if (hit == 0) continue;  // most groups: a few points in a hundred lie in the ball
+    _mm_store_ps(lanes, d);
+    for (int j = 0; j < 4; ++j) {
+      inside[m] = {lanes[j], static_cast<std::uint32_t>(i) + static_cast<std::uint32_t>(j)};
+      m += static_cast<std::size_t>((hit >> j) & 1);
+    }
+  }
+#endif
+  // Branch-free: testing each point with a branch mispredicted often enough to cost most of
+  // a query.
+  for (; i < n; ++i) {
+    const float sq = squared_distance(entries[i].p, q);
+    inside[m] = {sq, static_cast<std::uint32_t>(i)};
+    m += sq <= max_sq ? 1 : 0;
+  }
+  return m;
+}
 
 VoxelNeighbours::VoxelNeighbours(double leaf, double radius)
     : leaf_(std::max(leaf, kMinLeaf)),
@@ -96,10 +139,6 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& query, int k, int extra,
   if (k <= 0 || !query.allFinite() || size_ == 0) return;
   // The k + extra + 1 best so far, sorted (the last one only bounds next_sq).
   thread_local std::vector<Candidate> best;
-  struct Inside {
-    float sq;
-    std::uint32_t index;
-  };
   thread_local std::vector<Inside> inside;  // one cell's points within the ball
   const auto wanted = static_cast<std::size_t>(k);
   const std::size_t returned = wanted + static_cast<std::size_t>(std::max(extra, 0));
@@ -125,17 +164,11 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& query, int k, int extra,
         for (std::int64_t z = z0; z <= z1; ++z) {
           const std::vector<Entry>* cell = cells_.find(pack(x, y, z));
           if (cell == nullptr) continue;
-          // Branch-free first: which points lie in the ball (a few in a hundred). Testing each
-          // with a branch mispredicted often enough to cost most of the query.
+          // Which points lie in the ball first (a few in a hundred), then only those ranked.
           const std::size_t n = cell->size();
           if (inside.size() < n) inside.resize(n);
           const Entry* entries = cell->data();
-          std::size_t m = 0;
-          for (std::size_t i = 0; i < n; ++i) {
-            const float sq = squared_distance(entries[i].p, q);
-            inside[m] = {sq, static_cast<std::uint32_t>(i)};
-            m += sq <= max_sq ? 1 : 0;
-          }
+          const std::size_t m = within(entries, n, q, max_sq, inside.data());
           for (std::size_t j = 0; j < m; ++j) {
             const Entry& e = entries[inside[j].index];
             insert_best(best, Candidate{inside[j].sq, e.order, &e.p}, limit);

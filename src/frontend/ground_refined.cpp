@@ -10,6 +10,14 @@ namespace {
 
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
+/// std::hypot(d.x(), d.y()) bit for bit (glibc's hypotf is this double square root for finite
+/// input, and NaN stays NaN), without the library call: it was 1.4 % of a VLP-16 run.
+float horizontal_length(const Eigen::Vector3f& d) {
+  const auto x = static_cast<double>(d.x());
+  const auto y = static_cast<double>(d.y());
+  return static_cast<float>(std::sqrt(x * x + y * y));
+}
+
 /// The join tests of one extraction, with the thresholds pre-computed.
 class JoinRule {
  public:
@@ -23,7 +31,7 @@ class JoinRule {
   /// The segment between two cells rises less than the angle threshold from the horizontal.
   bool flat(int a, int b) const {
     const Eigen::Vector3f d = point(b) - point(a);
-    return std::abs(d.z()) < tan_threshold_ * std::hypot(d.x(), d.y());
+    return std::abs(d.z()) < tan_threshold_ * horizontal_length(d);
   }
 
   /// Moving up one row: the paper's vertical angle between the two neighbours, and a bounded
@@ -56,7 +64,7 @@ class JoinRule {
     const int above = image_.index(row + 1, col);
     if (!image_.valid(above)) return false;
     const Eigen::Vector3f up = point(above) - point(cell);
-    return up.z() > tan_wall_ * std::hypot(up.x(), up.y());
+    return up.z() > tan_wall_ * horizontal_length(up);
   }
 
  private:

@@ -69,6 +69,16 @@ class VoxelNeighbours {
     Eigen::Vector3f p = Eigen::Vector3f::Zero();
   };
 
+  /// A point of a cell within the ball: its squared distance and index in the cell.
+  struct Inside {
+    float sq;
+    std::uint32_t index;
+  };
+  /// Writes the entries within sqrt(max_sq) of q to `inside` (room for n), in cell order;
+  /// returns how many.
+  static std::size_t within(const Entry* entries, std::size_t n, const Eigen::Vector3f& q,
+                            float max_sq, Inside* inside);
+
   std::uint64_t cell_key(const Eigen::Vector3f& p) const;
   std::uint64_t leaf_key(const Eigen::Vector3f& p) const;
   void erase_from_cell(const Owner& held);
