@@ -25,30 +25,53 @@ std::int64_t voxel(float v, double inverse) {
 }
 
 struct Candidate {
-  float sq;
-  std::uint32_t order;
+  RankKey rank;
   const Eigen::Vector3f* p;
-  bool operator<(const Candidate& o) const { return sq != o.sq ? sq < o.sq : order < o.order; }
+  bool operator<(const Candidate& o) const { return rank < o.rank; }
 };
 
 }  // namespace
 
-std::size_t VoxelNeighbours::within(const Entry* entries, std::size_t n, const Eigen::Vector3f& q,
-                                    float max_sq, Inside* inside) {
-  std::size_t m = 0;
-  std::size_t i = 0;
+namespace {
+
+/// A point of a cell within the ball: its squared distance and index in the cell.
+struct Inside {
+  float sq;
+  std::uint32_t index;
+};
+
+// The ball test reads a cell's entries as records of four floats, x y z and the order's bits
+// (VoxelNeighbours::Entry); entry k's coordinates are f[4k], f[4k + 1], f[4k + 2]. Each
+// version below computes squared_distance's floats (the same operations in the same order,
+// none fused), so which one runs changes nothing but the time.
+
+/// Entries [i, n) one at a time, appending those within the ball at inside[m]; returns the
+/// new count. Branch-free: a branch per point mispredicted often enough to cost most of a
+/// query.
+std::size_t ball_scalar(const float* f, std::size_t i, std::size_t n, const Eigen::Vector3f& q,
+                        float max_sq, Inside* inside, std::size_t m) {
+  for (; i < n; ++i) {
+    const float sq = squared_distance(Eigen::Vector3f(f[4 * i], f[4 * i + 1], f[4 * i + 2]), q);
+    inside[m] = {sq, static_cast<std::uint32_t>(i)};
+    m += sq <= max_sq ? 1 : 0;
+  }
+  return m;
+}
+
 #if defined(__SSE2__)
-  // Four entries at a time: their 16 bytes transposed into x, y, z (and order) lanes. The
-  // arithmetic is squared_distance's, in its order and without fused operations, so the
-  // distances are the scalar loop's floats.
-  static_assert(sizeof(Entry) == 4 * sizeof(float), "an entry fills one SSE register");
+/// Four entries at a time (SSE2, which every x86-64 has): their 16 bytes transposed into x,
+/// y, z (and order) lanes. Entries from `i`, groups of four while they last; returns the
+/// index it stopped at and updates m. (Eight at a time with AVX2, chosen at run time, was
+/// slower: bench_local_map's BM_NearestVoxel 0.69 against 0.64 ms, cells being short.)
+std::size_t ball_sse2(const float* f, std::size_t i, std::size_t n, const Eigen::Vector3f& q,
+                      float max_sq, Inside* inside, std::size_t& m) {
   const __m128 qx = _mm_set1_ps(q.x()), qy = _mm_set1_ps(q.y()), qz = _mm_set1_ps(q.z());
   const __m128 limit = _mm_set1_ps(max_sq);
   alignas(16) float lanes[4];
   for (; i + 4 <= n; i += 4) {
-    const auto* f = reinterpret_cast<const float*>(entries + i);
-    __m128 x = _mm_loadu_ps(f), y = _mm_loadu_ps(f + 4), z = _mm_loadu_ps(f + 8),
-           o = _mm_loadu_ps(f + 12);
+    const float* g = f + 4 * i;
+    __m128 x = _mm_loadu_ps(g), y = _mm_loadu_ps(g + 4), z = _mm_loadu_ps(g + 8),
+           o = _mm_loadu_ps(g + 12);
     _MM_TRANSPOSE4_PS(x, y, z, o);
     const __m128 dx = _mm_sub_ps(x, qx), dy = _mm_sub_ps(y, qy), dz = _mm_sub_ps(z, qz);
     const __m128 d =
@@ -61,16 +84,23 @@ std::size_t VoxelNeighbours::within(const Entry* entries, std::size_t n, const E
       m += static_cast<std::size_t>((hit >> j) & 1);
     }
   }
-#endif
-  // Branch-free: testing each point with a branch mispredicted often enough to cost most of
-  // a query.
-  for (; i < n; ++i) {
-    const float sq = squared_distance(entries[i].p, q);
-    inside[m] = {sq, static_cast<std::uint32_t>(i)};
-    m += sq <= max_sq ? 1 : 0;
-  }
-  return m;
+  return i;
 }
+#endif
+
+/// Writes the points of `n` entries within sqrt(max_sq) of q to `inside` (room for n);
+/// returns how many.
+std::size_t within(const float* f, std::size_t n, const Eigen::Vector3f& q, float max_sq,
+                   Inside* inside) {
+  std::size_t m = 0;
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  i = ball_sse2(f, i, n, q, max_sq, inside, m);
+#endif
+  return ball_scalar(f, i, n, q, max_sq, inside, m);
+}
+
+}  // namespace
 
 VoxelNeighbours::VoxelNeighbours(double leaf, double radius)
     : leaf_(std::max(leaf, kMinLeaf)),
@@ -140,6 +170,7 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& query, int k, int extra,
   // The k + extra + 1 best so far, sorted (the last one only bounds next_sq).
   thread_local std::vector<Candidate> best;
   thread_local std::vector<Inside> inside;  // one cell's points within the ball
+  static_assert(sizeof(Entry) == 4 * sizeof(float), "within() reads entries as four floats");
   const auto wanted = static_cast<std::size_t>(k);
   const std::size_t returned = wanted + static_cast<std::size_t>(std::max(extra, 0));
   const std::size_t limit = returned + 1;
@@ -168,10 +199,11 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& query, int k, int extra,
           const std::size_t n = cell->size();
           if (inside.size() < n) inside.resize(n);
           const Entry* entries = cell->data();
-          const std::size_t m = within(entries, n, q, max_sq, inside.data());
+          const std::size_t m =
+              within(reinterpret_cast<const float*>(entries), n, q, max_sq, inside.data());
           for (std::size_t j = 0; j < m; ++j) {
             const Entry& e = entries[inside[j].index];
-            insert_best(best, Candidate{inside[j].sq, e.order, &e.p}, limit);
+            insert_best(best, Candidate{RankKey(inside[j].sq, e.order), &e.p}, limit);
           }
         }
       }
@@ -181,10 +213,10 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& query, int k, int extra,
   const std::size_t found = std::min(best.size(), returned);
   for (std::size_t i = 0; i < found; ++i) {
     out.points.push_back(*best[i].p);
-    out.sq_dists.push_back(best[i].sq);
-    out.orders.push_back(best[i].order);
+    out.sq_dists.push_back(best[i].rank.sq());
+    out.orders.push_back(best[i].rank.order());
   }
-  out.next_sq = best.size() == limit ? best.back().sq : searched_sq;
+  out.next_sq = best.size() == limit ? best.back().rank.sq() : searched_sq;
 }
 
 }  // namespace lidar_slam

@@ -90,10 +90,9 @@ class CloudMatcher {
     std::optional<Match> found;
   };
   struct Ranked {
-    float sq;
-    std::uint32_t order;
+    RankKey rank;
     std::uint32_t slot;
-    bool operator<(const Ranked& o) const { return sq != o.sq ? sq < o.sq : order < o.order; }
+    bool operator<(const Ranked& o) const { return rank < o.rank; }
   };
 
   void search(std::size_t i, const Eigen::Vector3f& point, const Eigen::Vector3f& world,
@@ -125,23 +124,23 @@ class CloudMatcher {
     const Eigen::Vector3f* c = candidates_.data() + i * stride_;
     const std::uint32_t* o = orders_.data() + i * stride_;
     for (std::uint32_t j = 0; j < kept.count; ++j) {
-      insert_best(ranked_, Ranked{squared_distance(c[j], world), o[j], j}, k_);
+      insert_best(ranked_, Ranked{RankKey(squared_distance(c[j], world), o[j]), j}, k_);
     }
-    if (!still_nearest(ranked_.back().sq, (world - kept.searched_at).norm(), kept.bound)) {
+    if (!still_nearest(ranked_.back().rank.sq(), (world - kept.searched_at).norm(), kept.bound)) {
       return false;
     }
     std::uint32_t* chosen = chosen_.data() + i * k_;
-    if (ranked_.back().sq >= options_.max_sq_dist) {  // the k-th is past the gate
+    if (ranked_.back().rank.sq() >= options_.max_sq_dist) {  // the k-th is past the gate
       kept.found.reset();
       std::fill_n(chosen, k_, kNone);
       return true;
     }
     bool same = true;
-    for (std::size_t j = 0; j < k_; ++j) same = same && chosen[j] == ranked_[j].order;
+    for (std::size_t j = 0; j < k_; ++j) same = same && chosen[j] == ranked_[j].rank.order();
     if (same) return true;  // the same points in the same order: the same fit
     neighbours_.clear();
     for (std::size_t j = 0; j < k_; ++j) {
-      chosen[j] = ranked_[j].order;
+      chosen[j] = ranked_[j].rank.order();
       neighbours_.push_back(c[ranked_[j].slot]);
     }
     kept.found = fit_(point, neighbours_, options_);

@@ -5,6 +5,8 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace lidar_slam {
@@ -15,6 +17,31 @@ inline float squared_distance(const Eigen::Vector3f& a, const Eigen::Vector3f& b
   const float dx = a.x() - b.x(), dy = a.y() - b.y(), dz = a.z() - b.z();
   return dx * dx + dy * dy + dz * dz;
 }
+
+/// A candidate's rank, (squared distance, insertion order) compared lexicographically, as one
+/// integer: the bits of a non-negative float order as its value, so one 64-bit comparison
+/// replaces two float and integer ones (the ranking's inner loop). Squared distances are
+/// never negative (-0 cannot arise: squares are +0 or more).
+class RankKey {
+ public:
+  RankKey() = default;
+  RankKey(float sq, std::uint32_t order) {
+    std::uint32_t bits = 0;
+    std::memcpy(&bits, &sq, sizeof bits);
+    key_ = (static_cast<std::uint64_t>(bits) << 32) | order;
+  }
+  float sq() const {
+    const auto bits = static_cast<std::uint32_t>(key_ >> 32);
+    float f = 0.0F;
+    std::memcpy(&f, &bits, sizeof f);
+    return f;
+  }
+  std::uint32_t order() const { return static_cast<std::uint32_t>(key_); }
+  bool operator<(const RankKey& o) const { return key_ < o.key_; }
+
+ private:
+  std::uint64_t key_ = 0;
+};
 
 /// Inserts c into `best` (sorted by T's operator<) if it is among the `limit` best so far.
 /// The lists are short (5 to 15), so insertion beats a heap.

@@ -54,7 +54,8 @@ class VoxelNeighbours {
   double radius() const { return radius_; }
 
  private:
-  /// 16 bytes, so a cell's scan reads as few cache lines as it can (it is most of a query).
+  /// 16 bytes, so a cell's scan reads as few cache lines as it can (it is most of a query),
+  /// and the ball test reads the entries as records of four floats (voxel_neighbours.cpp).
   struct Entry {
     Eigen::Vector3f p;
     /// Insertion sequence, the tie-break. It wraps after 2^32 insertions (over a million
@@ -68,16 +69,6 @@ class VoxelNeighbours {
     std::uint64_t cell = 0;
     Eigen::Vector3f p = Eigen::Vector3f::Zero();
   };
-
-  /// A point of a cell within the ball: its squared distance and index in the cell.
-  struct Inside {
-    float sq;
-    std::uint32_t index;
-  };
-  /// Writes the entries within sqrt(max_sq) of q to `inside` (room for n), in cell order;
-  /// returns how many.
-  static std::size_t within(const Entry* entries, std::size_t n, const Eigen::Vector3f& q,
-                            float max_sq, Inside* inside);
 
   std::uint64_t cell_key(const Eigen::Vector3f& p) const;
   std::uint64_t leaf_key(const Eigen::Vector3f& p) const;
