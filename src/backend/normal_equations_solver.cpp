@@ -113,6 +113,26 @@ Linearisation linearise(const Pose6& x, const std::vector<LineMatch>& lines,
   return l;
 }
 
+/// The robust cost alone, summed as linearise sums it (the same floats): all that taking or
+/// refusing the last step of a solve needs.
+double robust_cost(const Pose6& x, const std::vector<LineMatch>& lines,
+                   const std::vector<PlaneMatch>& planes, const RobustLoss& loss) {
+  PoseCache pose;
+  pose.update(x.data());
+  double cost = 0.0;
+  for (const LineMatch& m : lines) {
+    Eigen::Vector3d r;
+    line_residual(m, pose, r.data(), nullptr);
+    cost += loss.rho(r.squaredNorm());
+  }
+  for (const PlaneMatch& m : planes) {
+    double r = 0.0;
+    plane_residual(m, pose, &r, nullptr);
+    cost += loss.rho(r * r);
+  }
+  return 0.5 * cost;
+}
+
 /// The rows and columns of the free parameters.
 Eigen::MatrixXd restrict(const Matrix6& m, const std::vector<int>& free) {
   const auto n = static_cast<Eigen::Index>(free.size());
@@ -162,7 +182,16 @@ MinimiserResult minimise_on_normal_equations(const Pose6& start,
     if (step.norm() <= kParameterTolerance * (out.pose.norm() + kParameterTolerance)) {
       break;
     }
-    const Linearisation next = linearise(candidate, lines, planes, loss);
+    // After the last step only its cost is needed (a third of the linearisations of a
+    // two-iteration mapping solve); the normal matrix handed on for the degeneracy check is
+    // then the one before that step, as LeGO-LOAM checks degeneracy at the start of a solve.
+    const bool last = iteration + 1 == options.max_iterations;
+    Linearisation next;
+    if (last) {
+      next.cost = robust_cost(candidate, lines, planes, loss);
+    } else {
+      next = linearise(candidate, lines, planes, loss);
+    }
     const double decrease = at.cost - next.cost;
     // As in Ceres, a step that changes the cost by less than the tolerance ends the solve
     // and is not taken.
@@ -171,7 +200,11 @@ MinimiserResult minimise_on_normal_equations(const Pose6& start,
     const double quality = model_decrease > 0.0 ? decrease / model_decrease : -1.0;
     if (std::isfinite(next.cost) && quality > kMinRelativeDecrease) {
       out.pose = candidate;
-      at = next;
+      if (last) {
+        at.cost = next.cost;
+      } else {
+        at = next;
+      }
       radius /= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * quality - 1.0, 3));
       decrease_factor = 2.0;
     } else {
