@@ -110,6 +110,41 @@ ElevationRows::ElevationRows(const std::vector<double>& table_deg) : table_deg_(
     tan_low_.push_back(std::tan(static_cast<double>(b) - kMargin));
     tan_high_.push_back(std::tan(static_cast<double>(b) + kMargin));
   }
+  build_slope_bins();
+}
+
+int ElevationRows::row_of_slope(double slope) const {
+  const auto passed = static_cast<std::size_t>(
+      std::upper_bound(tan_high_.begin(), tan_high_.end(), slope) - tan_high_.begin());
+  // Clear of the next boundary too: the slope alone decides.
+  if (passed == tan_low_.size() || slope < tan_low_[passed]) {
+    return passed >= 1 && passed < boundary_.size() ? static_cast<int>(passed) - 1 : -1;
+  }
+  return kNeedsAngle;
+}
+
+void ElevationRows::build_slope_bins() {
+  // Equal bins over the slopes of the rows; a bin gets the row_of_slope of its middle when
+  // no tangent of a boundary lies in it or within a margin of it (the margin covers the
+  // rounding of the bin index computed in row()), which is then that of every slope in it.
+  bins_low_ = tan_low_.front();
+  const double high = tan_high_.back();
+  const double width = (high - bins_low_) / kSlopeBins;
+  if (!(width > 0.0) || !std::isfinite(width)) return;
+  bins_scale_ = 1.0 / width;
+  const double margin = 1e-9 * (high - bins_low_);
+  bins_.assign(kSlopeBins, kNeedsAngle);
+  for (int b = 0; b < kSlopeBins; ++b) {
+    const double lo = bins_low_ + b * width - margin;
+    const double hi = bins_low_ + (b + 1) * width + margin;
+    const auto inside = [&](const std::vector<double>& tangents) {
+      const auto first = std::lower_bound(tangents.begin(), tangents.end(), lo);
+      return first != tangents.end() && *first <= hi;
+    };
+    if (inside(tan_low_) || inside(tan_high_)) continue;
+    bins_[static_cast<std::size_t>(b)] =
+        static_cast<std::int16_t>(row_of_slope(bins_low_ + (b + 0.5) * width));
+  }
 }
 
 int ElevationRows::row_of_angle(float elevation_rad) const {
@@ -122,12 +157,14 @@ int ElevationRows::row(float z, float horizontal) const {
   if (!sorted_) return row_of(table_deg_, std::atan2(z, horizontal));
   if (horizontal > 0.F) {
     const double slope = static_cast<double>(z) / static_cast<double>(horizontal);
-    const auto passed = static_cast<std::size_t>(
-        std::upper_bound(tan_high_.begin(), tan_high_.end(), slope) - tan_high_.begin());
-    // Clear of the next boundary too: the slope alone decides.
-    if (passed == tan_low_.size() || slope < tan_low_[passed]) {
-      return passed >= 1 && passed < boundary_.size() ? static_cast<int>(passed) - 1 : -1;
+    // Most returns: one bin lookup instead of a binary search over the tangents.
+    const double bin = (slope - bins_low_) * bins_scale_;
+    if (bin >= 0.0 && bin < static_cast<double>(bins_.size())) {
+      const int row = bins_[static_cast<std::size_t>(bin)];
+      if (row != kNeedsAngle) return row;
     }
+    const int row = row_of_slope(slope);
+    if (row != kNeedsAngle) return row;
   }
   return row_of_angle(std::atan2(z, horizontal));
 }

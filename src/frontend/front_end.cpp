@@ -31,7 +31,7 @@ void FrontEnd::process(const Scan& scan, FrontEndResult& result) const {
   using Clock = std::chrono::steady_clock;
   FrontEndScratch& scratch = result.scratch;
   auto start = Clock::now();
-  project_scan(scan, config_.sensor, result.image, scratch.azimuth);
+  project_scan(scan, config_.sensor, result.image, scratch.projection);
   result.timings.projection_ms = milliseconds_since(start);
 
   start = Clock::now();

@@ -68,13 +68,14 @@ int azimuth_column(float x, float y, int cols) { return column_from_yaw(fast_ata
 
 RangeImage project_scan(const Scan& scan, const SensorOptions& sensor) {
   RangeImage image;
-  std::vector<float> yaw;
-  project_scan(scan, sensor, image, yaw);
+  ProjectionScratch scratch;
+  project_scan(scan, sensor, image, scratch);
   return image;
 }
 
 void project_scan(const Scan& scan, const SensorOptions& sensor, RangeImage& image,
-                  std::vector<float>& yaw) {
+                  ProjectionScratch& scratch) {
+  std::vector<float>& yaw = scratch.azimuth;
   image.rows = sensor.rows;
   image.cols = sensor.columns;
   const auto cells = static_cast<std::size_t>(image.rows) * static_cast<std::size_t>(image.cols);
@@ -98,9 +99,12 @@ void project_scan(const Scan& scan, const SensorOptions& sensor, RangeImage& ima
   }
 
   const Eigen::Isometry3f mount = mount_transform(sensor.mount);
-  // Built only when needed (finding its exact boundaries takes some microseconds).
-  std::optional<ElevationRows> elevation_rows;
-  if (!scan.has_ring && scan_order_rows.empty()) elevation_rows.emplace(image.row_elevation_deg);
+  // Built only when needed, and kept while the table stays the same.
+  std::optional<ElevationRows>& elevation_rows = scratch.rows;
+  if (!scan.has_ring && scan_order_rows.empty() &&
+      !(elevation_rows && elevation_rows->table() == image.row_elevation_deg)) {
+    elevation_rows.emplace(image.row_elevation_deg);
+  }
   const auto min_range = static_cast<float>(sensor.min_range);
   const auto max_range = static_cast<float>(sensor.max_range);
   const SweepGeometry sweep = SweepGeometry::from(sensor);

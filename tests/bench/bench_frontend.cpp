@@ -216,9 +216,9 @@ BENCHMARK_CAPTURE(BM_FrontEndReused_VLP16, gpf, std::string("gpf"))->Unit(benchm
 void BM_Projection_VLP16(benchmark::State& state) {
   const Vlp16Room& room = vlp16_room();
   RangeImage image;
-  std::vector<float> azimuth;
+  ProjectionScratch scratch;
   for (auto _ : state) {
-    project_scan(room.scan, room.config.sensor, image, azimuth);
+    project_scan(room.scan, room.config.sensor, image, scratch);
     benchmark::DoNotOptimize(image.range.data());
   }
 }

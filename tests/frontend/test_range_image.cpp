@@ -280,6 +280,28 @@ TEST(ProjectScan, RowsFromElevationWithoutRing) {
   }
 }
 
+TEST(ProjectScan, KeptScratchFollowsAChangedElevationTable) {
+  // One scratch through scans of two sensors: the row lookup kept from the first must not
+  // place the second's rows.
+  const SensorOptions first = test::vlp16_on_mast();
+  SensorOptions second = first;
+  second.elevation_table_deg = {-15.0, -12.0, -9.0, -7.0, -5.0, -3.0, -2.0, -1.0,
+                                0.0,   1.0,   2.0,  3.0,  5.0,  7.0,  10.0, 15.0};
+  test::Scene scene;
+  const test::SyntheticScan s = test::simulate(first, scene, /*with_ring=*/false);
+  ProjectionScratch scratch;
+  RangeImage kept;
+  for (const SensorOptions* sensor : {&first, static_cast<const SensorOptions*>(&second), &first}) {
+    project_scan(s.scan, *sensor, kept, scratch);
+    const RangeImage fresh = project_scan(s.scan, *sensor);
+    EXPECT_EQ(kept.source_index, fresh.source_index);
+    EXPECT_EQ(kept.row_elevation_deg,
+              sensor == &first ? elevation_table(first) : second.elevation_table_deg);
+  }
+  const RangeImage by_first = project_scan(s.scan, first);
+  EXPECT_NE(project_scan(s.scan, second).source_index, by_first.source_index);
+}
+
 }  // namespace
 }  // namespace lidar_slam
 

@@ -25,15 +25,26 @@ class ElevationRows {
  public:
   explicit ElevationRows(const std::vector<double>& table_deg);
   int row(float z, float horizontal) const;
+  const std::vector<double>& table() const { return table_deg_; }
 
  private:
   int row_of_angle(float elevation_rad) const;
+  /// The row of a slope z / horizontal when it is clear of every boundary, else kNeedsAngle.
+  int row_of_slope(double slope) const;
+  void build_slope_bins();
+
+  static constexpr int kNeedsAngle = -2;
+  static constexpr int kSlopeBins = 4096;
 
   std::vector<double> table_deg_;
   bool sorted_ = true;            ///< strictly increasing; otherwise nearest_row every time
   std::vector<float> boundary_;   ///< smallest angle of row k - 1 (k = 0: of row 0; last: of -1)
   std::vector<double> tan_low_;   ///< tan(boundary - 1e-5 rad)
   std::vector<double> tan_high_;  ///< tan(boundary + 1e-5 rad)
+  /// row_of_slope of every slope of an equal bin, or kNeedsAngle where that is not one row;
+  /// empty when not sorted. Bin b holds the slopes bins_low_ + [b, b + 1) / bins_scale_.
+  std::vector<std::int16_t> bins_;
+  double bins_low_ = 0.0, bins_scale_ = 0.0;
 };
 
 /// Rows from the storage order of a cloud written laser by laser (KITTI's HDL-64E files):

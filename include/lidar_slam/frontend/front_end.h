@@ -20,7 +20,7 @@ struct FrontEndTimings {
 /// same result allocates (almost) nothing: a sweep's buffers are a few megabytes, and
 /// allocating them afresh costs more than the algorithms when the pages have to be faulted in.
 struct FrontEndScratch {
-  std::vector<float> azimuth;
+  ProjectionScratch projection;
   SegmentedCloud segmented;
   std::vector<int> queue;
   FeatureBuffers features;

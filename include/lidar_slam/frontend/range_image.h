@@ -5,10 +5,12 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "lidar_slam/common/scan.h"
 #include "lidar_slam/config/sensor_options.h"
+#include "lidar_slam/frontend/elevation_table.h"
 
 namespace lidar_slam {
 
@@ -47,9 +49,16 @@ int azimuth_column(float x, float y, int cols);
 /// or the rows are dropped. When two returns share a cell the later one wins (LeGO-LOAM).
 RangeImage project_scan(const Scan& scan, const SensorOptions& sensor);
 
-/// The same into `image`, reusing its storage; `azimuth` is scratch space (atan2(y, x) per
-/// point), kept by the caller between scans so nothing is allocated once warm.
+/// What projection keeps between scans, so that nothing is allocated or rebuilt once warm:
+/// atan2(y, x) per point, and the row lookup of the elevation table (built again only when
+/// the table changes; building it costs about as much as placing a VLP-16 scan's rows).
+struct ProjectionScratch {
+  std::vector<float> azimuth;
+  std::optional<ElevationRows> rows;
+};
+
+/// The same into `image`, reusing its storage and `scratch`.
 void project_scan(const Scan& scan, const SensorOptions& sensor, RangeImage& image,
-                  std::vector<float>& azimuth);
+                  ProjectionScratch& scratch);
 
 }  // namespace lidar_slam
