@@ -180,14 +180,26 @@ float turned(float azimuth_rad, int direction) {
   return a;
 }
 
-/// Indices where a new sweep starts: the turned azimuth drops by more than half a turn.
-std::vector<std::size_t> sweep_starts(const std::vector<float>& azimuth_rad, int direction) {
-  std::vector<std::size_t> starts{0};
+/// Indices where a new sweep starts, turning counter-clockwise and clockwise: the turned
+/// azimuth drops by more than half a turn. One pass for both, each azimuth turned once per
+/// direction (this runs on every scan without a ring field).
+struct SweepStarts {
+  std::vector<std::size_t> counter_clockwise{0};
+  std::vector<std::size_t> clockwise{0};
+};
+
+SweepStarts sweep_starts(const std::vector<float>& azimuth_rad) {
+  SweepStarts starts;
+  if (azimuth_rad.empty()) return starts;
+  float previous_ccw = turned(azimuth_rad[0], +1);
+  float previous_cw = turned(azimuth_rad[0], -1);
   for (std::size_t i = 1; i < azimuth_rad.size(); ++i) {
-    if (turned(azimuth_rad[i], direction) - turned(azimuth_rad[i - 1], direction) <
-        -0.5F * kTwoPi) {
-      starts.push_back(i);
-    }
+    const float ccw = turned(azimuth_rad[i], +1);
+    const float cw = turned(azimuth_rad[i], -1);
+    if (ccw - previous_ccw < -0.5F * kTwoPi) starts.counter_clockwise.push_back(i);
+    if (cw - previous_cw < -0.5F * kTwoPi) starts.clockwise.push_back(i);
+    previous_ccw = ccw;
+    previous_cw = cw;
   }
   return starts;
 }
@@ -207,11 +219,11 @@ std::vector<std::int16_t> rows_from_scan_order(const std::vector<Point>& points,
                                                const std::vector<float>& azimuth_rad, int rows) {
   if (rows < 2 || points.size() < static_cast<std::size_t>(rows)) return {};
   int direction = +1;
-  std::vector<std::size_t> starts = sweep_starts(azimuth_rad, +1);
-  std::vector<std::size_t> clockwise = sweep_starts(azimuth_rad, -1);
-  if (clockwise.size() > starts.size()) {
+  SweepStarts both = sweep_starts(azimuth_rad);
+  std::vector<std::size_t> starts = std::move(both.counter_clockwise);
+  if (both.clockwise.size() > starts.size()) {
     direction = -1;
-    starts = std::move(clockwise);
+    starts = std::move(both.clockwise);
   }
   starts.push_back(points.size());
 

@@ -1,5 +1,7 @@
 // KITTI .bin scans: a headerless array of float32 x y z reflectance records.
+#include <cmath>
 #include <fstream>
+#include <memory>
 
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/io/point_cloud_io.h"
@@ -15,12 +17,14 @@ namespace {
 
 constexpr std::uint64_t kRecordBytes = 4 * sizeof(float);
 
-std::vector<float> read_all_floats(const std::string& path, std::uint64_t bytes) {
-  std::vector<float> values(bytes / sizeof(float));
+/// The file's floats, in a buffer left uninitialised before the read fills it (zeroing
+/// 0.4 to 2 MB a scan only to overwrite it was a measurable part of reading).
+std::unique_ptr<float[]> read_all_floats(const std::string& path, std::uint64_t bytes) {
+  std::unique_ptr<float[]> values(new float[bytes / sizeof(float)]);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw_input_error(path, -1, "cannot open for reading");
   const auto wanted = static_cast<std::streamsize>(bytes);
-  in.read(reinterpret_cast<char*>(values.data()), wanted);
+  in.read(reinterpret_cast<char*>(values.get()), wanted);
   if (in.gcount() != wanted) {
     throw_input_error_at_offset(path, in.gcount(), "file ended early while reading");
   }
@@ -40,18 +44,29 @@ Scan read_kitti_bin(const std::string& path) {
   }
   detail::check_scan_size(path, -1, bytes / kRecordBytes, bytes,
                           "the file size " + std::to_string(bytes));
-  const std::vector<float> values = read_all_floats(path, bytes);
+  const std::unique_ptr<float[]> values = read_all_floats(path, bytes);
+  const std::size_t count = bytes / sizeof(float);
   Scan scan;
   scan.path = path;
-  scan.points.reserve(values.size() / 4);
-  for (std::size_t i = 0; i + 3 < values.size(); i += 4) {
-    Point p;
+  // What add_return keeps and counts, without its push_back per point: every record is
+  // written in place and only returns advance (this loop is most of reading a scan).
+  scan.points.resize(count / 4);
+  Point* out = scan.points.data();
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i + 3 < count; i += 4) {
+    Point& p = out[kept];
     p.x = values[i];
     p.y = values[i + 1];
     p.z = values[i + 2];
     p.intensity = values[i + 3];
-    detail::add_return(scan, p);
+    const bool finite = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) &&
+                        std::isfinite(p.intensity);
+    const bool origin = p.x == 0.F && p.y == 0.F && p.z == 0.F;
+    scan.dropped_nonfinite += finite ? 0 : 1;
+    scan.dropped_origin += finite && origin ? 1 : 0;
+    kept += finite && !origin ? 1 : 0;
   }
+  scan.points.resize(kept);
   return scan;
 }
 
