@@ -18,10 +18,11 @@ struct NormalisedCubic {
 
 std::optional<NormalisedCubic> normalise(const Eigen::Matrix3d& a) {
   NormalisedCubic c;
-  c.q = (a(0, 0) + a(1, 1) + a(2, 2)) / 3.0;
+  c.q = (a(0, 0) + a(1, 1) + a(2, 2)) * (1.0 / 3.0);
   const double d0 = a(0, 0) - c.q, d1 = a(1, 1) - c.q, d2 = a(2, 2) - c.q;
   const double o10 = a(1, 0), o20 = a(2, 0), o21 = a(2, 1);
-  const double p2 = (d0 * d0 + d1 * d1 + d2 * d2 + 2.0 * (o10 * o10 + o20 * o20 + o21 * o21)) / 6.0;
+  const double p2 =
+      (d0 * d0 + d1 * d1 + d2 * d2 + 2.0 * (o10 * o10 + o20 * o20 + o21 * o21)) * (1.0 / 6.0);
   // Zero: a multiple of the identity, every direction an eigenvector. NaN fails too.
   if (!(p2 > 0.0) || !std::isfinite(p2) || !std::isfinite(c.q)) return std::nullopt;
   c.p = std::sqrt(p2);
@@ -40,19 +41,21 @@ std::optional<NormalisedCubic> normalise(const Eigen::Matrix3d& a) {
 /// The smallest (`smallest`) or the largest root of t^3 - 3t - 2r. Writing it as -(1 + e) or
 /// 1 + e, 3e^2 + e^3 = w with w = 2 (1 -+ r), so e <= sqrt(w / 3): a start beyond the root.
 /// From there Newton's iterates approach it monotonically (on [-2, -1] the cubic increases
-/// and is concave, on [1, 2] it increases and is convex), in four or five steps; they stop
-/// when rounding ends the progress.
+/// and is concave, on [1, 2] it increases and is convex), in two to four steps. Convergence
+/// is quadratic: after a move m the error is about m^2 t / (t^2 - 1), so they stop once a
+/// move is under 1e-9 (under 1e-16 left, unless within 1e-2 of a double root, where the
+/// cubic fixes the root no better anyway), or when rounding ends the progress.
 double extreme_root(bool smallest, double r) {
   const double sign = smallest ? -1.0 : 1.0;
   const double w = 2.0 * (1.0 + sign * r);
-  double t = sign * std::min(1.0 + std::sqrt(w / 3.0), 2.0);
+  double t = sign * std::min(1.0 + std::sqrt(w * (1.0 / 3.0)), 2.0);
   for (int i = 0; i < 64; ++i) {
     const double t2 = t * t;
     const double slope = 3.0 * (t2 - 1.0);
     const double move = -(t * (t2 - 3.0) - 2.0 * r) / slope;
     if (!(sign * move < 0.0)) break;  // toward +-1, or NaN at a double root: no progress
     t += move;
-    if (std::abs(move) <= 1e-15) break;
+    if (std::abs(move) <= 1e-9) break;
   }
   return smallest ? std::clamp(t, -2.0, -1.0) : std::clamp(t, 1.0, 2.0);
 }
