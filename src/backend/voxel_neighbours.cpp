@@ -180,9 +180,12 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& query, int k, int extra,
   // spans about 0.7 m of a 2 m radius), so half the radius is searched first: it usually
   // overlaps one or two cells instead of four to eight. When k points lie within it they
   // are exactly the k nearest (and what is not returned lies beyond the best returned, or
-  // beyond that half radius); otherwise the full radius is searched again.
+  // beyond that half radius); otherwise the full radius is searched again. The first pass
+  // then ranked every point within its radius (fewer than k), so the second ranks only those
+  // beyond it.
+  best.clear();
+  float ranked_sq = -1.0F;  // points this near are ranked already
   for (const double radius : {0.5 * radius_, radius_}) {
-    best.clear();
     const auto max_sq = static_cast<float>(radius * radius);
     searched_sq = max_sq;
     const auto r = static_cast<float>(radius);
@@ -202,6 +205,7 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& query, int k, int extra,
           const std::size_t m =
               within(reinterpret_cast<const float*>(entries), n, q, max_sq, inside.data());
           for (std::size_t j = 0; j < m; ++j) {
+            if (inside[j].sq <= ranked_sq) continue;
             const Entry& e = entries[inside[j].index];
             insert_best(best, Candidate{RankKey(inside[j].sq, e.order), &e.p}, limit);
           }
@@ -209,6 +213,7 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& query, int k, int extra,
       }
     }
     if (best.size() >= wanted) break;
+    ranked_sq = max_sq;
   }
   const std::size_t found = std::min(best.size(), returned);
   for (std::size_t i = 0; i < found; ++i) {

@@ -51,7 +51,7 @@ struct MappingOptions {
   double keyframe_radius = 50.0;  ///< metres, local map from keyframes within this
   int max_keyframes = 50;         ///< bound on local-map keyframes
   /// Metres, the edge map's voxel. LeGO takes 0.2; at 0.4 (what the HDL-64E config already
-  /// used) a query scans a third of the points, and the simulated drives drift less:
+  /// used) edge queries scan fewer points, and two of the three simulated drives drift less:
   /// campus_slopes 0.155 -> 0.120 %, offroad_atv (1000 frames) 0.545 -> 0.379 %, demo 0.100
   /// -> 0.146 % (docs/ALGORITHMS.md).
   double corner_leaf = 0.4;
