@@ -162,11 +162,13 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& q, int k, std::vector<Eigen
 
 void VoxelNeighbours::nearest(const Eigen::Vector3f& query, int k, int extra,
                               Neighbours& out) const {
-  out.points.clear();
-  out.sq_dists.clear();
-  out.orders.clear();
   out.next_sq = 0.0F;
-  if (k <= 0 || !query.allFinite() || size_ == 0) return;
+  if (k <= 0 || !query.allFinite() || size_ == 0) {
+    out.points.clear();
+    out.sq_dists.clear();
+    out.orders.clear();
+    return;
+  }
   // The k + extra + 1 best so far, sorted (the last one only bounds next_sq).
   thread_local std::vector<Candidate> best;
   thread_local std::vector<Inside> inside;  // one cell's points within the ball
@@ -216,10 +218,13 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& query, int k, int extra,
     ranked_sq = max_sq;
   }
   const std::size_t found = std::min(best.size(), returned);
+  out.points.resize(found);
+  out.sq_dists.resize(found);
+  out.orders.resize(found);
   for (std::size_t i = 0; i < found; ++i) {
-    out.points.push_back(*best[i].p);
-    out.sq_dists.push_back(best[i].rank.sq());
-    out.orders.push_back(best[i].rank.order());
+    out.points[i] = *best[i].p;
+    out.sq_dists[i] = best[i].rank.sq();
+    out.orders[i] = best[i].rank.order();
   }
   out.next_sq = best.size() == limit ? best.back().rank.sq() : searched_sq;
 }
