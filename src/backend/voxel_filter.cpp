@@ -1,29 +1,25 @@
 #include "lidar_slam/backend/voxel_filter.h"
 
-#include <pcl/filters/voxel_grid.h>
-#include <pcl/point_types.h>
+#include <algorithm>
+#include <iterator>
+
+#include "lidar_slam/common/voxel_means.h"
 
 namespace lidar_slam {
 
+// In float, as pcl::VoxelGrid computes (what these clouds went through before, and what the
+// drift figures were measured with: in double the KITTI drive drifts 0.601 % instead of 0.581).
 std::vector<Eigen::Vector3f> voxel_filter(const std::vector<Eigen::Vector3f>& points, double leaf) {
   if (leaf <= 0.0 || points.empty()) return points;
-  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  cloud->points.reserve(points.size());
-  for (const Eigen::Vector3f& p : points) {
-    if (p.allFinite()) cloud->points.emplace_back(p.x(), p.y(), p.z());
+  const auto position = [](const Eigen::Vector3f& p) -> const Eigen::Vector3f& { return p; };
+  const auto place = [](Eigen::Vector3f& p, const Eigen::Vector3f& mean) { p = mean; };
+  const auto finite = [](const Eigen::Vector3f& p) { return p.allFinite(); };
+  if (std::all_of(points.begin(), points.end(), finite)) {
+    return voxel_means<float>(points, leaf, position, place);
   }
-  cloud->width = static_cast<std::uint32_t>(cloud->points.size());
-  cloud->height = 1;
-  pcl::VoxelGrid<pcl::PointXYZ> grid;
-  const auto l = static_cast<float>(leaf);
-  grid.setLeafSize(l, l, l);
-  grid.setInputCloud(cloud);
-  pcl::PointCloud<pcl::PointXYZ> filtered;
-  grid.filter(filtered);
-  std::vector<Eigen::Vector3f> out;
-  out.reserve(filtered.size());
-  for (const pcl::PointXYZ& p : filtered.points) out.emplace_back(p.x, p.y, p.z);
-  return out;
+  std::vector<Eigen::Vector3f> kept;
+  std::copy_if(points.begin(), points.end(), std::back_inserter(kept), finite);
+  return voxel_means<float>(kept, leaf, position, place);
 }
 
 std::vector<Eigen::Vector3f> positions(const FeatureCloud& cloud) {

@@ -5,18 +5,14 @@
 #include <cmath>
 #include <cstdint>
 
+#include "lidar_slam/common/voxel_means.h"
+
 namespace lidar_slam {
 namespace {
 
 /// LeGO-LOAM's literal: neighbours more than this many columns apart are not "next to" each
 /// other for occlusion tests and pick suppression.
 constexpr int kColumnGap = 10;
-
-/// std::floor to an integer, without the library call (voxel keys take three per point).
-std::int64_t floor_index(double v) {
-  const auto i = static_cast<std::int64_t>(v);
-  return i - (v < static_cast<double>(i) ? 1 : 0);
-}
 
 /// LeGO-LOAM's per-entry state: curvature, and which entries cannot be picked.
 void score(const SegmentedCloud& cloud, const FeatureOptions& options, FeatureBuffers& c) {
@@ -133,59 +129,9 @@ FeaturePoint make_feature_point(const RangeImage& image, int cell, double scan_p
 
 FeatureCloud voxel_filter(const FeatureCloud& cloud, double leaf) {
   if (leaf <= 0.0 || cloud.empty()) return cloud;
-  const double inverse = 1.0 / leaf;
-  // One sortable integer per point: voxel indices (z, y, x) offset to be non-negative and
-  // packed 21 bits each (pcl::VoxelGrid's order, z slowest). The grid is aligned to
-  // multiples of the leaf, as in PCL.
-  Eigen::Vector3d low = cloud.front().p.cast<double>();
-  for (const FeaturePoint& f : cloud) low = low.cwiseMin(f.p.cast<double>());
-  const std::int64_t low_x = floor_index(low.x() * inverse);
-  const std::int64_t low_y = floor_index(low.y() * inverse);
-  const std::int64_t low_z = floor_index(low.z() * inverse);
-  constexpr std::int64_t kMask = (1 << 21) - 1;
-  auto key_of = [&](const Eigen::Vector3f& p) {
-    const std::int64_t ix = (floor_index(p.x() * inverse) - low_x) & kMask;
-    const std::int64_t iy = (floor_index(p.y() * inverse) - low_y) & kMask;
-    const std::int64_t iz = (floor_index(p.z() * inverse) - low_z) & kMask;
-    return static_cast<std::uint64_t>((iz << 42) | (iy << 21) | ix);
-  };
-  // Neighbours along a ring mostly share a voxel, so consecutive points of one voxel are
-  // sorted as one run. Runs ordered by (key, first index) visit the points in the same order
-  // as sorting every point by (key, index), so sums and first members are the same.
-  struct Run {
-    std::uint64_t key;
-    std::uint32_t begin;
-    std::uint32_t end;
-    bool operator<(const Run& o) const { return key != o.key ? key < o.key : begin < o.begin; }
-  };
-  std::vector<Run> runs;
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const std::uint64_t key = key_of(cloud[i].p);
-    if (!runs.empty() && runs.back().key == key) {
-      runs.back().end = static_cast<std::uint32_t>(i + 1);
-    } else {
-      runs.push_back({key, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(i + 1)});
-    }
-  }
-  std::sort(runs.begin(), runs.end());
-  FeatureCloud out;
-  for (std::size_t first = 0; first < runs.size();) {
-    const FeaturePoint& head = cloud[runs[first].begin];
-    Eigen::Vector3d sum = head.p.cast<double>();
-    std::size_t count = 1;
-    std::size_t last = first;
-    for (; last < runs.size() && runs[last].key == runs[first].key; ++last) {
-      for (std::uint32_t i = runs[last].begin + (last == first ? 1 : 0); i < runs[last].end; ++i) {
-        sum += cloud[i].p.cast<double>();
-        ++count;
-      }
-    }
-    FeaturePoint f = head;
-    f.p = (sum / static_cast<double>(count)).cast<float>();
-    out.push_back(f);
-    first = last;
-  }
-  return out;
+  return voxel_means<double>(
+      cloud, leaf, [](const FeaturePoint& f) -> const Eigen::Vector3f& { return f.p; },
+      [](FeaturePoint& f, const Eigen::Vector3f& mean) { f.p = mean; });
 }
 
 Features extract_features(const RangeImage& image, const SegmentedCloud& cloud,

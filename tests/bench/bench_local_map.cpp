@@ -3,6 +3,8 @@
 // measured against what it replaced: a FLANN k-d tree (FeatureIndex) rebuilt over the whole
 // de-duplicated map after every keyframe.
 #include <benchmark/benchmark.h>
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/point_types.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -133,6 +135,49 @@ void BM_NearestVoxel(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * q.size()));
 }
 BENCHMARK(BM_NearestVoxel)->Unit(benchmark::kMillisecond);
+
+/// One KITTI sweep's less-flat points before thinning, in the sensor frame.
+const std::vector<Eigen::Vector3f>& raw_surfaces() {
+  static const std::vector<Eigen::Vector3f> cloud = [] {
+    const Config config =
+        load_config(std::string(LIDAR_SLAM_SOURCE_DIR) + "/configs/hdl64e_kitti.yaml");
+    const FrameSource source =
+        FrameSource::open(std::string(LIDAR_SLAM_DATA_DIR) + "/kitti_2011_09_26_drive_0005");
+    return positions(FrontEnd(config).process(source.read(0)).features.less_flat);
+  }();
+  return cloud;
+}
+
+/// The map's thinning as it was: through pcl::VoxelGrid.
+void BM_VoxelFilterPcl(benchmark::State& state) {
+  const float leaf = static_cast<float>(state.range(0)) / 10.F;
+  for (auto _ : state) {
+    auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    cloud->points.reserve(raw_surfaces().size());
+    for (const Eigen::Vector3f& p : raw_surfaces()) cloud->points.emplace_back(p.x(), p.y(), p.z());
+    cloud->width = static_cast<std::uint32_t>(cloud->points.size());
+    cloud->height = 1;
+    pcl::VoxelGrid<pcl::PointXYZ> grid;
+    grid.setLeafSize(leaf, leaf, leaf);
+    grid.setInputCloud(cloud);
+    pcl::PointCloud<pcl::PointXYZ> filtered;
+    grid.filter(filtered);
+    std::vector<Eigen::Vector3f> out;
+    out.reserve(filtered.size());
+    for (const pcl::PointXYZ& p : filtered.points) out.emplace_back(p.x, p.y, p.z);
+    benchmark::DoNotOptimize(out);
+  }
+  state.counters["points"] = static_cast<double>(raw_surfaces().size());
+}
+BENCHMARK(BM_VoxelFilterPcl)->Arg(4)->Arg(8)->Arg(10)->Unit(benchmark::kMicrosecond);
+
+/// And as it is: voxel_filter (voxel_means.h), the same voxels and means.
+void BM_VoxelFilterMeans(benchmark::State& state) {
+  const double leaf = static_cast<double>(state.range(0)) / 10.0;
+  for (auto _ : state) benchmark::DoNotOptimize(voxel_filter(raw_surfaces(), leaf));
+  state.counters["points"] = static_cast<double>(raw_surfaces().size());
+}
+BENCHMARK(BM_VoxelFilterMeans)->Arg(4)->Arg(8)->Arg(10)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace lidar_slam

@@ -1,5 +1,6 @@
 #pragma once
-// Voxel-grid downsampling through pcl::VoxelGrid (one centroid per occupied voxel).
+// Voxel-grid downsampling of map and scan clouds: one centroid per occupied voxel
+// (voxel_means.h; pcl::VoxelGrid's result, faster: bench_local_map BM_VoxelFilter*).
 #include <Eigen/Core>
 #include <vector>
 
@@ -7,7 +8,7 @@
 
 namespace lidar_slam {
 
-/// leaf <= 0 returns the points unchanged.
+/// leaf <= 0 returns the points unchanged; non-finite points are dropped.
 std::vector<Eigen::Vector3f> voxel_filter(const std::vector<Eigen::Vector3f>& points, double leaf);
 std::vector<Eigen::Vector3f> positions(const FeatureCloud& cloud);
 
