@@ -11,14 +11,4 @@ SweepGeometry SweepGeometry::from(const SensorOptions& sensor) {
   return g;
 }
 
-float sweep_fraction(float azimuth_rad, const SweepGeometry& sweep) {
-  constexpr float kTwoPi = 6.28318530717958647692F;
-  const float turned =
-      sweep.clockwise ? sweep.start_rad - azimuth_rad : azimuth_rad - sweep.start_rad;
-  float f = turned / kTwoPi;
-  f -= std::floor(f);
-  // floor can leave exactly 1 after rounding a tiny negative turn.
-  return f < 1.F ? f : 0.F;
-}
-
 }  // namespace lidar_slam
