@@ -4,15 +4,21 @@
 # legitimate numeric changes (compiler, platform, small algorithm changes): about 35 % of the
 # value, at least 0.25 percentage points, rounded up to 0.05.
 #
-# Measured 2026-12-13 (third session of the day) after scan-to-map matching began to rank
-# each point's kept map candidates again instead of searching, where they provably hold its
-# k nearest (CloudMatcher; the trajectories are byte-identical to searching every time), with
+# Measured 2026-12-14 with
 #   tests/regression/run_gate.sh BUILD
 # demo: full 150 frames, offroad_atv: first 200 frames, both against the simulator's
 # ground-truth poses (alignment origin); kitti_2011_09_26_drive_0005: 154 frames against the
 # OXTS reference eval.reference = ins (configs/hdl64e_kitti.yaml), IMU-to-LiDAR calib applied,
 # alignment origin. Distances: demo 22.358 m, offroad_atv 118.228 m, kitti 71.357 m.
-# They are those of searching every point at every association.
+# Since the figures before (demo 0.089/0.100/0.111, offroad_atv 0.330/0.508/1.702, kitti
+# 0.656/0.577/0.590, lego/refined/gpf): the edge map's voxel 0.2 -> 0.4 m by default (the
+# KITTI config already had 0.4), the fits' own eigen-decomposition, the last LM step judged on
+# its cost alone, and the voxel grids by hand (same voxels as pcl::VoxelGrid, sums in another
+# order).
+# Measured 2026-12-13 (third session of the day) after scan-to-map matching began to rank
+# each point's kept map candidates again instead of searching, where they provably hold its
+# k nearest (CloudMatcher; the trajectories are byte-identical to searching every time).
+# Those figures were the ones of searching every point at every association.
 # Before, with the approximate 1 cm reuse (mapping.reassociate_distance 0.01): demo
 # 0.072/0.083/0.102, offroad_atv 0.297/0.516/2.247, kitti 0.671/0.586/0.574.
 # Before that approximation the figures were today's. gpf on
@@ -25,14 +31,14 @@
 # offroad_atv 1.024/1.137/1.588, kitti 0.753/0.776/0.759 (lego/refined/gpf).
 sequences:
   demo:
-    lego: {drift_pct: 0.089, tolerance_pct: 0.25}
-    refined: {drift_pct: 0.100, tolerance_pct: 0.25}
-    gpf: {drift_pct: 0.111, tolerance_pct: 0.25}
+    lego: {drift_pct: 0.056, tolerance_pct: 0.25}
+    refined: {drift_pct: 0.146, tolerance_pct: 0.25}
+    gpf: {drift_pct: 0.132, tolerance_pct: 0.25}
   offroad_atv:
-    lego: {drift_pct: 0.330, tolerance_pct: 0.25}
-    refined: {drift_pct: 0.508, tolerance_pct: 0.25}
-    gpf: {drift_pct: 1.702, tolerance_pct: 0.80}
+    lego: {drift_pct: 0.365, tolerance_pct: 0.25}
+    refined: {drift_pct: 0.492, tolerance_pct: 0.25}
+    gpf: {drift_pct: 0.322, tolerance_pct: 0.80}
   kitti_2011_09_26_drive_0005:
-    lego: {drift_pct: 0.656, tolerance_pct: 0.25}
-    refined: {drift_pct: 0.577, tolerance_pct: 0.25}
-    gpf: {drift_pct: 0.590, tolerance_pct: 0.25}
+    lego: {drift_pct: 0.652, tolerance_pct: 0.25}
+    refined: {drift_pct: 0.581, tolerance_pct: 0.25}
+    gpf: {drift_pct: 0.588, tolerance_pct: 0.25}
