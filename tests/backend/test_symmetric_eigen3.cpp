@@ -98,31 +98,23 @@ TEST(SymmetricEigen3, AgreesWithEigensIterativeSolverOnPointCovariances) {
     const Eigen::Vector3d& v = reference.eigenvalues();
     const Bounds b(v);
     // Refused only when the eigenvector is not determined (with a margin for rounding).
-    const std::optional<ExtremeEigenpair> low = smallest_eigenpair(c);
-    if (b.low_gap > 2e-4) {
-      ASSERT_TRUE(low) << trial;
+    for (const bool smallest : {true, false}) {
+      const std::optional<ExtremeEigenpair> pair =
+          smallest ? smallest_eigenpair(c) : largest_eigenpair(c);
+      const int extreme = smallest ? 0 : 2;
+      const double gap = smallest ? b.low_gap : b.high_gap;
+      const double split = smallest ? b.high_gap : b.low_gap;
+      if (gap <= 2e-4) {
+        refused += pair ? 0 : 1;
+        continue;
+      }
+      ASSERT_TRUE(pair) << trial;
       for (int i = 0; i < 3; ++i) {
-        EXPECT_NEAR(low->values[i], v[i],
-                    i == 0 ? b.value(b.low_gap) : b.other(b.low_gap, b.high_gap))
+        EXPECT_NEAR(pair->values[i], v[i], i == extreme ? b.value(gap) : b.other(gap, split))
             << trial;
       }
-      EXPECT_LT(sine_between(low->vector, reference.eigenvectors().col(0)), b.angle(b.low_gap))
+      EXPECT_LT(sine_between(pair->vector, reference.eigenvectors().col(extreme)), b.angle(gap))
           << trial;
-    } else if (!low) {
-      ++refused;
-    }
-    const std::optional<ExtremeEigenpair> high = largest_eigenpair(c);
-    if (b.high_gap > 2e-4) {
-      ASSERT_TRUE(high) << trial;
-      for (int i = 0; i < 3; ++i) {
-        EXPECT_NEAR(high->values[i], v[i],
-                    i == 2 ? b.value(b.high_gap) : b.other(b.high_gap, b.low_gap))
-            << trial;
-      }
-      EXPECT_LT(sine_between(high->vector, reference.eigenvectors().col(2)), b.angle(b.high_gap))
-          << trial;
-    } else if (!high) {
-      ++refused;
     }
   }
   EXPECT_LT(refused, 20);  // the comparison covered nearly every case

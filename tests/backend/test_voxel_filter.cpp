@@ -1,33 +1,14 @@
 #include <gtest/gtest.h>
 
-#include <pcl/filters/voxel_grid.h>
-#include <pcl/point_types.h>
-
 #include <cmath>
 #include <limits>
 #include <random>
 
+#include "backend/pcl_voxel_grid.h"
 #include "lidar_slam/backend/voxel_filter.h"
 
 namespace lidar_slam {
 namespace {
-
-/// pcl::VoxelGrid's result, what voxel_filter replaced.
-std::vector<Eigen::Vector3f> pcl_voxel_grid(const std::vector<Eigen::Vector3f>& points,
-                                            float leaf) {
-  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  for (const Eigen::Vector3f& p : points) cloud->points.emplace_back(p.x(), p.y(), p.z());
-  cloud->width = static_cast<std::uint32_t>(cloud->points.size());
-  cloud->height = 1;
-  pcl::VoxelGrid<pcl::PointXYZ> grid;
-  grid.setLeafSize(leaf, leaf, leaf);
-  grid.setInputCloud(cloud);
-  pcl::PointCloud<pcl::PointXYZ> out;
-  grid.filter(out);
-  std::vector<Eigen::Vector3f> result;
-  for (const pcl::PointXYZ& p : out.points) result.emplace_back(p.x, p.y, p.z);
-  return result;
-}
 
 TEST(VoxelFilter, SameVoxelsAndCentroidsAsPclsVoxelGrid) {
   // A sweep-like cloud: points on rings around a vehicle far from the origin, with noise.
@@ -44,7 +25,7 @@ TEST(VoxelFilter, SameVoxelsAndCentroidsAsPclsVoxelGrid) {
   }
   for (const float leaf : {0.2F, 0.4F, 1.0F}) {
     const std::vector<Eigen::Vector3f> ours = voxel_filter(points, leaf);
-    const std::vector<Eigen::Vector3f> reference = pcl_voxel_grid(points, leaf);
+    const std::vector<Eigen::Vector3f> reference = test::pcl_voxel_grid(points, leaf);
     // The same voxels in the same order; PCL sums each voxel's points in the order its
     // unstable sort leaves them, so the means agree to float rounding only (sums of a hundred
     // coordinates of 300 m).

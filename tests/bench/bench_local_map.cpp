@@ -3,8 +3,6 @@
 // measured against what it replaced: a FLANN k-d tree (FeatureIndex) rebuilt over the whole
 // de-duplicated map after every keyframe.
 #include <benchmark/benchmark.h>
-#include <pcl/filters/voxel_grid.h>
-#include <pcl/point_types.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -12,6 +10,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "../backend/pcl_voxel_grid.h"
 #include "lidar_slam/backend/feature_index.h"
 #include "lidar_slam/backend/voxel_filter.h"
 #include "lidar_slam/backend/voxel_neighbours.h"
@@ -151,22 +150,7 @@ const std::vector<Eigen::Vector3f>& raw_surfaces() {
 /// The map's thinning as it was: through pcl::VoxelGrid.
 void BM_VoxelFilterPcl(benchmark::State& state) {
   const float leaf = static_cast<float>(state.range(0)) / 10.F;
-  for (auto _ : state) {
-    auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-    cloud->points.reserve(raw_surfaces().size());
-    for (const Eigen::Vector3f& p : raw_surfaces()) cloud->points.emplace_back(p.x(), p.y(), p.z());
-    cloud->width = static_cast<std::uint32_t>(cloud->points.size());
-    cloud->height = 1;
-    pcl::VoxelGrid<pcl::PointXYZ> grid;
-    grid.setLeafSize(leaf, leaf, leaf);
-    grid.setInputCloud(cloud);
-    pcl::PointCloud<pcl::PointXYZ> filtered;
-    grid.filter(filtered);
-    std::vector<Eigen::Vector3f> out;
-    out.reserve(filtered.size());
-    for (const pcl::PointXYZ& p : filtered.points) out.emplace_back(p.x, p.y, p.z);
-    benchmark::DoNotOptimize(out);
-  }
+  for (auto _ : state) benchmark::DoNotOptimize(test::pcl_voxel_grid(raw_surfaces(), leaf));
   state.counters["points"] = static_cast<double>(raw_surfaces().size());
 }
 BENCHMARK(BM_VoxelFilterPcl)->Arg(4)->Arg(8)->Arg(10)->Unit(benchmark::kMicrosecond);
