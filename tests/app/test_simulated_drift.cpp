@@ -22,6 +22,16 @@ fs::path work_dir() {
   return fs::temp_directory_path() / ("lidar_slam_test_sim_drift_" + std::to_string(getpid()));
 }
 
+/// The simulated sequences are shared by the tests of one process (ctest runs each test in a
+/// process of its own) and removed when it ends: left behind, they filled the disk (a few
+/// hundred MB a run).
+struct RemoveWorkDirAtExit {
+  ~RemoveWorkDirAtExit() {
+    std::error_code ignored;
+    fs::remove_all(work_dir(), ignored);
+  }
+} remove_work_dir_at_exit;
+
 int shell(const std::string& cmd) {
   const int status = std::system((cmd + " > /dev/null 2>&1").c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
