@@ -103,8 +103,16 @@ TEST(RunCli, SigintStopsAfterTheCurrentFrameAndMarksTheRunIncomplete) {
           "--input", kDrive.c_str(), "--out", out.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
-  // Interrupt once the run is under way (the whole drive takes many seconds).
-  std::this_thread::sleep_for(std::chrono::seconds(3));
+  // Interrupt once the run is under way: its run.json (marked incomplete) is written just
+  // before the frame loop, and the whole drive takes about three seconds even on a fast
+  // machine, so a third of a second later it is some frames in. (A fixed wait of three
+  // seconds from the start let a fast run finish first.)
+  const auto start = std::chrono::steady_clock::now();
+  while (!fs::exists(out / "run.json") &&
+         std::chrono::steady_clock::now() - start < std::chrono::seconds(60)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   kill(child, SIGINT);
   int status = 0;
   waitpid(child, &status, 0);
