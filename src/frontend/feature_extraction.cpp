@@ -109,6 +109,31 @@ void order_region(const SegmentedCloud& cloud, const FeatureBuffers& c,
   if (is_flat(ep)) flats.push_back(ep);
 }
 
+/// The voxel means of a row's less-flat entries (`entries`, indices into the cloud), appended
+/// to `out`, each with the bookkeeping of its voxel's first member. Feature points are made
+/// only for those members, not for the two in three entries a voxel absorbs. The voxels come
+/// in the order their first members have along the row, not in pcl::VoxelGrid's (z, y, x)
+/// order that LeGO-LOAM's cloud has: nothing downstream depends on the order but float
+/// rounding, and the sort per row was a tenth of feature extraction (the drifts of the
+/// regression gate moved by at most 0.006 %).
+template <class MakeFeature>
+void append_voxel_means(const RangeImage& image, const SegmentedCloud& cloud,
+                        const std::vector<int>& entries, double leaf, MakeFeature feature,
+                        VoxelGrouping<double>& grouping, FeatureCloud& out) {
+  if (leaf <= 0.0) {
+    for (const int i : entries) out.push_back(feature(i));
+    return;
+  }
+  grouping.group(entries.size(), leaf, [&](std::size_t j) -> const Eigen::Vector3f& {
+    const int i = entries[j];
+    return image.point[static_cast<std::size_t>(cloud.points[static_cast<std::size_t>(i)].cell)];
+  });
+  for (const auto& v : grouping.voxels()) {
+    out.push_back(feature(entries[v.head]));
+    out.back().p = v.mean();
+  }
+}
+
 }  // namespace
 
 FeaturePoint make_feature_point(const RangeImage& image, int cell, double scan_period,
@@ -159,7 +184,7 @@ void extract_features(const RangeImage& image, const SegmentedCloud& cloud,
   const int regions = options.sub_regions;
   std::vector<int>& edge_order = c.edge_order;
   std::vector<int>& flat_order = c.flat_order;
-  FeatureCloud& less_flat_row = c.less_flat_row;
+  std::vector<int>& less_flat_row = c.less_flat_row;
   for (int row = 0; row < image.rows; ++row) {
     less_flat_row.clear();
     const int s = cloud.start_ring_index[static_cast<std::size_t>(row)];
@@ -204,11 +229,11 @@ void extract_features(const RangeImage& image, const SegmentedCloud& cloud,
       }
 
       for (int i = sp; i <= ep; ++i) {
-        if (c.label[static_cast<std::size_t>(i)] <= 0) less_flat_row.push_back(feature(i));
+        if (c.label[static_cast<std::size_t>(i)] <= 0) less_flat_row.push_back(i);
       }
     }
-    const FeatureCloud filtered = voxel_filter(less_flat_row, options.less_flat_leaf);
-    features.less_flat.insert(features.less_flat.end(), filtered.begin(), filtered.end());
+    append_voxel_means(image, cloud, less_flat_row, options.less_flat_leaf, feature, c.grouping,
+                       features.less_flat);
   }
   for (int cell : cloud.outlier_cells) {
     features.outliers.push_back(make_feature_point(image, cell, scan_period, 0.F, false));

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "../frontend/synthetic_scene.h"
+#include "lidar_slam/common/voxel_means.h"
 #include "lidar_slam/config/config.h"
 #include "lidar_slam/frontend/feature_extraction.h"
 #include "lidar_slam/frontend/front_end.h"
@@ -119,8 +120,8 @@ void BM_Features_HDL64(benchmark::State& state) {
 }
 BENCHMARK(BM_Features_HDL64)->Unit(benchmark::kMillisecond);
 
-/// The less-flat downsampling alone: the hand-written voxel grid on one sweep's less-flat
-/// candidates before filtering (all ground entries of the segmented cloud).
+/// The less-flat downsampling alone: the voxel grouping of feature extraction on one sweep's
+/// less-flat candidates before filtering (all entries of the segmented cloud, row by row).
 void BM_VoxelFilter_HDL64(benchmark::State& state) {
   if (!have_data(state)) return;
   const RangeImage& image = kitti_images().front();
@@ -129,12 +130,22 @@ void BM_VoxelFilter_HDL64(benchmark::State& state) {
   const SegmentedCloud cloud =
       segment_image(image, extractor->extract(image), kitti_config().segmentation,
                     kitti_config().ground.lego.ground_scan_index);
-  FeatureCloud input;
+  std::vector<std::vector<Eigen::Vector3f>> rows(static_cast<std::size_t>(image.rows));
   for (const SegmentedPoint& s : cloud.points) {
-    input.push_back(make_feature_point(image, s.cell, 0.1, 0.F, s.ground));
+    rows[static_cast<std::size_t>(s.cell / image.cols)].push_back(
+        image.point[static_cast<std::size_t>(s.cell)]);
   }
-  for (auto _ : state) benchmark::DoNotOptimize(voxel_filter(input, 0.2));
-  state.counters["points"] = static_cast<double>(input.size());
+  VoxelGrouping<double> grouping;
+  for (auto _ : state) {
+    std::size_t voxels = 0;
+    for (const std::vector<Eigen::Vector3f>& row : rows) {
+      grouping.group(row.size(), 0.2,
+                     [&](std::size_t i) -> const Eigen::Vector3f& { return row[i]; });
+      voxels += grouping.voxels().size();
+    }
+    benchmark::DoNotOptimize(voxels);
+  }
+  state.counters["points"] = static_cast<double>(cloud.points.size());
 }
 BENCHMARK(BM_VoxelFilter_HDL64)->Unit(benchmark::kMillisecond);
 

@@ -101,9 +101,9 @@ TEST(FrontEndPinned, Vlp16Room) {
   const Scan scan = test::simulate(config.sensor, test::room_scene()).scan;
   const Scan empty_floor = test::simulate(config.sensor, test::Scene{}).scan;
   check(config, scan, empty_floor,
-        {{"lego", "75/89/140/3701/13", 0xeb8219014357544eULL},
-         {"refined", "74/90/126/3724/13", 0xbaad9a0d76d214d1ULL},
-         {"gpf", "66/78/148/3694/13", 0xcd66c1687e25c99dULL}},
+        {{"lego", "75/89/140/3701/13", 0x1329025a30d71746ULL},
+         {"refined", "74/90/126/3724/13", 0x39441bebd2ab32d9ULL},
+         {"gpf", "66/78/148/3694/13", 0x4837a6631c9f44f5ULL}},
         "vlp16 room");
 }
 
@@ -116,14 +116,14 @@ TEST(FrontEndPinned, KittiScans) {
   const Scan first = read_pcd((dir / "0000000000.pcd").string());
   const Scan later = read_pcd((dir / "0000000100.pcd").string());
   check(config, first, later,
-        {{"lego", "446/1591/811/20604/1833", 0x895d108fb882944eULL},
-         {"refined", "466/1757/788/19977/1781", 0x9d42b9d751301ad8ULL},
-         {"gpf", "451/1702/819/20251/1786", 0xef9c5426f9c6cd4bULL}},
+        {{"lego", "446/1591/811/20604/1833", 0x7bfccb0a00bbd226ULL},
+         {"refined", "466/1757/788/19977/1781", 0xa3516cd1fd488700ULL},
+         {"gpf", "451/1702/819/20251/1786", 0x6969fcad94263ccbULL}},
         "kitti 0");
   check(config, later, first,
-        {{"lego", "517/1799/719/18869/1954", 0xbbaabb4403215abcULL},
-         {"refined", "538/2053/666/17882/1896", 0xf9e578173df7eedfULL},
-         {"gpf", "492/1905/749/18253/1922", 0x62c8d1d5732d9883ULL}},
+        {{"lego", "517/1799/719/18869/1954", 0x86725b779048f3c8ULL},
+         {"refined", "538/2053/666/17882/1896", 0x4275c75020a20ce7ULL},
+         {"gpf", "492/1905/749/18253/1922", 0x3350cda0c1c59147ULL}},
         "kitti 100");
 }
 

@@ -20,79 +20,106 @@ inline std::int64_t floor_index(double v) {
 
 }  // namespace voxel_detail
 
-/// The voxel means of `cloud` (finite positions, leaf > 0): each output point is a copy of
-/// the first point of its voxel with its position set to the voxel's mean. `position(p)`
-/// gives a point's Eigen::Vector3f, `place(p, mean)` sets it.
+/// Points grouped by voxel: each occupied voxel's first point, count and sum, in the order
+/// the voxels first appear. Kept between calls, it allocates nothing once warm (the feature
+/// extractor groups every row of every sweep).
+template <class Real>
+class VoxelGrouping {
+ public:
+  using Vector = Eigen::Matrix<Real, 3, 1>;
+  struct Voxel {
+    /// Voxel indices (z, y, x) from the cloud's lowest corner, 21 bits each: sorting by it is
+    /// pcl::VoxelGrid's order.
+    std::uint64_t key;
+    std::uint32_t head;  ///< index of its first point
+    std::uint32_t count;
+    Vector sum;
+    Eigen::Vector3f mean() const { return (sum / static_cast<Real>(count)).template cast<float>(); }
+  };
+
+  /// Groups points 0 .. n-1 (finite; position(i) is point i's Eigen::Vector3f) by `leaf`
+  /// voxels (leaf > 0).
+  template <class Position>
+  void group(std::size_t n, double leaf, Position position) {
+    using voxel_detail::floor_index;
+    voxels_.clear();
+    if (n == 0) return;
+    const Real inverse = Real(1) / static_cast<Real>(leaf);
+    // Offset to be non-negative and packed 21 bits each (2 million leaves along an axis, 400
+    // km at 0.2 m).
+    Vector low = position(0).template cast<Real>();
+    for (std::size_t i = 1; i < n; ++i) low = low.cwiseMin(position(i).template cast<Real>());
+    const std::int64_t low_x = floor_index(low.x() * inverse);
+    const std::int64_t low_y = floor_index(low.y() * inverse);
+    const std::int64_t low_z = floor_index(low.z() * inverse);
+    constexpr std::int64_t kMask = (1 << 21) - 1;
+    // Points are summed into their voxel through an open-addressing table, in point order (so
+    // the sums are those of sorting every point by (voxel, index)). A slot belongs to this
+    // call only when it carries this call's generation, so the table is never cleared.
+    std::size_t capacity = 16;
+    while (capacity < 2 * n) capacity *= 2;
+    if (slots_.size() < capacity) slots_.assign(capacity, Slot{});
+    if (++generation_ == 0) {  // wrapped: old generations could look current
+      std::fill(slots_.begin(), slots_.end(), Slot{});
+      generation_ = 1;
+    }
+    const std::size_t mask = capacity - 1;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector3f& p = position(i);
+      const Vector v = p.template cast<Real>() * inverse;
+      const std::uint64_t key = static_cast<std::uint64_t>(
+          (((floor_index(v.z()) - low_z) & kMask) << 42) |
+          (((floor_index(v.y()) - low_y) & kMask) << 21) | ((floor_index(v.x()) - low_x) & kMask));
+      std::size_t h = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> 20) & mask;
+      while (slots_[h].generation == generation_ && slots_[h].key != key) h = (h + 1) & mask;
+      Slot& slot = slots_[h];
+      if (slot.generation != generation_) {
+        slot = {key, generation_, static_cast<std::uint32_t>(voxels_.size())};
+        voxels_.push_back({key, static_cast<std::uint32_t>(i), 1, p.template cast<Real>()});
+      } else {
+        Voxel& voxel = voxels_[slot.voxel];
+        voxel.sum += p.template cast<Real>();
+        ++voxel.count;
+      }
+    }
+  }
+
+  /// Puts the voxels into pcl::VoxelGrid's order. Only the voxels, far fewer than the points,
+  /// are sorted: sorting the points themselves cost twice PCL's radix sort on an unordered
+  /// HDL-64E sweep.
+  void sort_pcl_order() {
+    std::sort(voxels_.begin(), voxels_.end(),
+              [](const Voxel& a, const Voxel& b) { return a.key < b.key; });  // keys are unique
+  }
+
+  const std::vector<Voxel>& voxels() const { return voxels_; }
+
+ private:
+  struct Slot {
+    std::uint64_t key = 0;
+    std::uint32_t generation = 0;  ///< 0: never used
+    std::uint32_t voxel = 0;       ///< index in voxels_
+  };
+  std::vector<Slot> slots_;
+  std::uint32_t generation_ = 0;
+  std::vector<Voxel> voxels_;
+};
+
+/// The voxel means of `cloud` (finite positions, leaf > 0) in pcl::VoxelGrid's order: each
+/// output point is a copy of the first point of its voxel with its position set to the
+/// voxel's mean. `position(p)` gives a point's Eigen::Vector3f, `place(p, mean)` sets it.
 template <class Real, class P, class Position, class Place>
 std::vector<P> voxel_means(const std::vector<P>& cloud, double leaf, Position position,
                            Place place) {
-  using voxel_detail::floor_index;
-  using Vector = Eigen::Matrix<Real, 3, 1>;
-  if (cloud.empty()) return {};
-  const Real inverse = Real(1) / static_cast<Real>(leaf);
-  // One sortable integer per point: voxel indices (z, y, x) offset to be non-negative and
-  // packed 21 bits each (2 million leaves along an axis, 400 km at 0.2 m).
-  Vector low = position(cloud.front()).template cast<Real>();
-  for (const P& p : cloud) low = low.cwiseMin(position(p).template cast<Real>());
-  const std::int64_t low_x = floor_index(low.x() * inverse);
-  const std::int64_t low_y = floor_index(low.y() * inverse);
-  const std::int64_t low_z = floor_index(low.z() * inverse);
-  constexpr std::int64_t kMask = (1 << 21) - 1;
-  const auto key_of = [&](const Eigen::Vector3f& p) {
-    const Vector v = p.template cast<Real>() * inverse;
-    const std::int64_t ix = (floor_index(v.x()) - low_x) & kMask;
-    const std::int64_t iy = (floor_index(v.y()) - low_y) & kMask;
-    const std::int64_t iz = (floor_index(v.z()) - low_z) & kMask;
-    return static_cast<std::uint64_t>((iz << 42) | (iy << 21) | ix);
-  };
-  // Points are summed into their voxel through a small open-addressing table, in point order
-  // (so the sums are those of sorting every point by (voxel, index)); then only the voxels,
-  // far fewer than the points, are sorted into PCL's order. Sorting the points themselves
-  // cost twice PCL's radix sort on an unordered HDL-64E sweep.
-  struct Voxel {
-    std::uint64_t key;
-    std::uint32_t head;  ///< first point
-    std::uint32_t count;
-    Vector sum;
-  };
-  std::vector<Voxel> voxels;
-  std::size_t capacity = 16;
-  while (capacity < 2 * cloud.size()) capacity *= 2;
-  constexpr std::uint32_t kFree = ~std::uint32_t{0};
-  std::vector<std::uint32_t> slot(capacity, kFree);  // table cell -> index in voxels
-  std::vector<std::uint64_t> slot_key(capacity);
-  const std::size_t mask = capacity - 1;
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const Eigen::Vector3f& p = position(cloud[i]);
-    const std::uint64_t key = key_of(p);
-    std::size_t h = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> 20) & mask;
-    while (slot[h] != kFree && slot_key[h] != key) h = (h + 1) & mask;
-    if (slot[h] == kFree) {
-      slot[h] = static_cast<std::uint32_t>(voxels.size());
-      slot_key[h] = key;
-      voxels.push_back({key, static_cast<std::uint32_t>(i), 1, p.template cast<Real>()});
-    } else {
-      Voxel& v = voxels[slot[h]];
-      v.sum += p.template cast<Real>();
-      ++v.count;
-    }
-  }
-  struct Order {
-    std::uint64_t key;
-    std::uint32_t voxel;
-    bool operator<(const Order& o) const { return key < o.key; }  // keys are unique
-  };
-  std::vector<Order> order(voxels.size());
-  for (std::size_t v = 0; v < voxels.size(); ++v) {
-    order[v] = {voxels[v].key, static_cast<std::uint32_t>(v)};
-  }
-  std::sort(order.begin(), order.end());
+  thread_local VoxelGrouping<Real> grouping;
+  grouping.group(cloud.size(), leaf,
+                 [&](std::size_t i) -> const Eigen::Vector3f& { return position(cloud[i]); });
+  grouping.sort_pcl_order();
   std::vector<P> out;
-  out.reserve(voxels.size());
-  for (const Order& o : order) {
-    const Voxel& v = voxels[o.voxel];
+  out.reserve(grouping.voxels().size());
+  for (const auto& v : grouping.voxels()) {
     P p = cloud[v.head];
-    place(p, (v.sum / static_cast<Real>(v.count)).template cast<float>());
+    place(p, v.mean());
     out.push_back(p);
   }
   return out;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "lidar_slam/common/voxel_means.h"
 #include "lidar_slam/config/frontend_options.h"
 #include "lidar_slam/frontend/features.h"
 #include "lidar_slam/frontend/range_image.h"
@@ -18,7 +19,8 @@ struct FeatureBuffers {
   std::vector<std::int8_t> label;  ///< 2 sharp, 1 less sharp, -1 flat, 0 none
   std::vector<int> edge_order;
   std::vector<int> flat_order;
-  FeatureCloud less_flat_row;
+  std::vector<int> less_flat_row;  ///< one row's less-flat entries, before the voxel grid
+  VoxelGrouping<double> grouping;
 };
 
 /// scan_period turns per-point times into sweep fractions (FeaturePoint::time).
@@ -34,7 +36,7 @@ void extract_features(const RangeImage& image, const SegmentedCloud& cloud,
 /// Voxel-grid downsampling: one point per occupied voxel at the centroid of its members,
 /// voxels on a grid aligned to multiples of the leaf, in pcl::VoxelGrid's index order (z
 /// slowest, x fastest), without converting to PCL's point type. The row, column, time and flag of
-/// the first member are kept.
+/// the first member are kept. (The scan clouds of de-skewed mapping go through it.)
 FeatureCloud voxel_filter(const FeatureCloud& cloud, double leaf);
 
 /// The cell of a feature point, for turning range-image cells into FeaturePoints.

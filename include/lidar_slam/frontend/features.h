@@ -21,7 +21,7 @@ struct Features {
   FeatureCloud sharp;       ///< strongest edges (never ground)
   FeatureCloud less_sharp;  ///< includes sharp
   FeatureCloud flat;        ///< flattest ground points
-  FeatureCloud less_flat;   ///< includes flat, voxel filtered
+  FeatureCloud less_flat;   ///< includes flat; voxel means per row (features.less_flat_leaf)
   FeatureCloud outliers;    ///< small segments kept for the map (LeGO's outlier cloud)
 };
 
