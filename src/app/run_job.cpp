@@ -251,10 +251,11 @@ RunSummary run_slam(const Config& base_config, const RunRequest& request) {
   ProgressBar progress(request.quiet ? nullptr : &std::cerr, end - first);
   const auto run_start = Clock::now();
   FrontEndResult fe;  // reused: its buffers are sized by the first scan, not reallocated
+  Scan scan;          // reused the same way
   try {
     for (std::size_t i = first; i < end && !stop.requested(); ++i) {
       auto t = Clock::now();
-      const Scan scan = source.read(i);
+      source.read(i, scan);
       state.stages["read"].add(ms_since(t));
       front_end.process(scan, fe);
       state.stages["projection"].add(fe.timings.projection_ms);

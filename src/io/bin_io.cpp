@@ -1,7 +1,11 @@
 // KITTI .bin scans: a headerless array of float32 x y z reflectance records.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/io/point_cloud_io.h"
@@ -16,24 +20,44 @@ namespace lidar_slam {
 namespace {
 
 constexpr std::uint64_t kRecordBytes = 4 * sizeof(float);
+/// Records read per chunk: 64 KB, so the chunk stays in the first-level caches while its
+/// points are converted (one bulk read into a buffer the size of the file wrote and read
+/// that much memory again, and the buffer page-faulted afresh every scan).
+constexpr std::size_t kChunkRecords = 4096;
 
-/// The file's floats, in a buffer left uninitialised before the read fills it (zeroing
-/// 0.4 to 2 MB a scan only to overwrite it was a measurable part of reading).
-std::unique_ptr<float[]> read_all_floats(const std::string& path, std::uint64_t bytes) {
-  std::unique_ptr<float[]> values(new float[bytes / sizeof(float)]);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw_input_error(path, -1, "cannot open for reading");
-  const auto wanted = static_cast<std::streamsize>(bytes);
-  in.read(reinterpret_cast<char*>(values.get()), wanted);
-  if (in.gcount() != wanted) {
-    throw_input_error_at_offset(path, in.gcount(), "file ended early while reading");
+/// Writes a chunk's returns at out[kept...] and returns the new count, counting what is
+/// dropped. Every record is written and only returns advance: branch-free, so it runs at
+/// memory speed (a push_back per return took twice as long, bench_pcd_read).
+std::size_t add_records(const float* values, std::size_t records, Point* out, std::size_t kept,
+                        Scan& scan) {
+  for (std::size_t r = 0; r < records; ++r) {
+    const float* v = values + 4 * r;
+    Point& p = out[kept];
+    p.x = v[0];
+    p.y = v[1];
+    p.z = v[2];
+    p.intensity = v[3];
+    p.time = std::numeric_limits<float>::quiet_NaN();
+    p.ring = -1;
+    const bool finite = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) &&
+                        std::isfinite(p.intensity);
+    const bool origin = p.x == 0.F && p.y == 0.F && p.z == 0.F;
+    scan.dropped_nonfinite += finite ? 0 : 1;
+    scan.dropped_origin += finite && origin ? 1 : 0;
+    kept += finite && !origin ? 1 : 0;
   }
-  return values;
+  return kept;
 }
 
 }  // namespace
 
 Scan read_kitti_bin(const std::string& path) {
+  Scan scan;
+  read_kitti_bin(path, scan);
+  return scan;
+}
+
+void read_kitti_bin(const std::string& path, Scan& scan) {
   const std::uint64_t bytes = detail::file_size_or_throw(path);
   if (bytes % kRecordBytes != 0) {
     const std::uint64_t cut = bytes - bytes % kRecordBytes;
@@ -44,30 +68,32 @@ Scan read_kitti_bin(const std::string& path) {
   }
   detail::check_scan_size(path, -1, bytes / kRecordBytes, bytes,
                           "the file size " + std::to_string(bytes));
-  const std::unique_ptr<float[]> values = read_all_floats(path, bytes);
-  const std::size_t count = bytes / sizeof(float);
-  Scan scan;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw_input_error(path, -1, "cannot open for reading");
+  const std::vector<Point>::size_type records = bytes / kRecordBytes;
+  // A reused scan's points are overwritten in place: resize initialises only what the
+  // vector lacks, and nothing is allocated once it held a sweep this large.
+  std::vector<Point> points = std::move(scan.points);
+  scan = Scan{};
   scan.path = path;
-  // What add_return keeps and counts, without its push_back per point: every record is
-  // written in place and only returns advance (this loop is most of reading a scan).
-  scan.points.resize(count / 4);
-  Point* out = scan.points.data();
+  points.resize(records);
   std::size_t kept = 0;
-  for (std::size_t i = 0; i + 3 < count; i += 4) {
-    Point& p = out[kept];
-    p.x = values[i];
-    p.y = values[i + 1];
-    p.z = values[i + 2];
-    p.intensity = values[i + 3];
-    const bool finite = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) &&
-                        std::isfinite(p.intensity);
-    const bool origin = p.x == 0.F && p.y == 0.F && p.z == 0.F;
-    scan.dropped_nonfinite += finite ? 0 : 1;
-    scan.dropped_origin += finite && origin ? 1 : 0;
-    kept += finite && !origin ? 1 : 0;
+  thread_local std::unique_ptr<float[]> chunk(new float[4 * kChunkRecords]);
+  for (std::uint64_t done = 0; done < records;) {
+    const std::size_t n =
+        static_cast<std::size_t>(std::min<std::uint64_t>(kChunkRecords, records - done));
+    const auto wanted = static_cast<std::streamsize>(n * kRecordBytes);
+    in.read(reinterpret_cast<char*>(chunk.get()), wanted);
+    if (in.gcount() != wanted) {
+      throw_input_error_at_offset(path,
+                                  static_cast<std::int64_t>(done * kRecordBytes) + in.gcount(),
+                                  "file ended early while reading");
+    }
+    kept = add_records(chunk.get(), n, points.data(), kept, scan);
+    done += n;
   }
-  scan.points.resize(kept);
-  return scan;
+  points.resize(kept);
+  scan.points = std::move(points);
 }
 
 void write_kitti_bin(const std::string& path, const std::vector<Point>& points) {

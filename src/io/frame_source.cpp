@@ -195,14 +195,19 @@ FrameSource FrameSource::open(const std::string& input, const FrameSourceOptions
 }
 
 Scan FrameSource::read(std::size_t i) const {
+  Scan scan;
+  read(i, scan);
+  return scan;
+}
+
+void FrameSource::read(std::size_t i, Scan& scan) const {
   if (i >= paths_.size()) {
     throw Error(ErrorKind::kInternal, "frame " + std::to_string(i) + " of " +
                                           std::to_string(paths_.size()) + " requested");
   }
-  Scan scan = read_scan(paths_[i]);
+  read_scan(paths_[i], scan);
   scan.index = i;
   scan.stamp = stamps_[i];
-  return scan;
 }
 
 }  // namespace lidar_slam

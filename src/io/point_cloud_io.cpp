@@ -54,9 +54,18 @@ void silence_pcl() {
 }  // namespace detail
 
 Scan read_scan(const std::string& path) {
+  Scan scan;
+  read_scan(path, scan);
+  return scan;
+}
+
+void read_scan(const std::string& path, Scan& scan) {
   const std::string ext = detail::lower_extension(path);
-  if (ext == ".bin") return read_kitti_bin(path);
-  if (ext == ".pcd") return read_pcd(path);
+  if (ext == ".bin") return read_kitti_bin(path, scan);
+  if (ext == ".pcd") {
+    scan = read_pcd(path);
+    return;
+  }
   throw_input_error(path, -1, "unknown scan format '" + ext + "' (expected .bin or .pcd)");
 }
 

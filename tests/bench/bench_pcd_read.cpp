@@ -1,5 +1,6 @@
 // Why read_pcd hand-reads binary PCDs: PCL's reader against the direct bulk read on a real
-// KITTI HDL-64E frame (about 123k points, 2 MB). Needs the unpacked data (`make data`).
+// KITTI HDL-64E frame (about 123k points, 2 MB); and the .bin reader on the same points.
+// Needs the unpacked data (`make data`).
 #include <benchmark/benchmark.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
@@ -54,6 +55,28 @@ void BM_ReadPcdDirect(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ReadPcdDirect)->Unit(benchmark::kMillisecond);
+
+// lidar_slam::read_kitti_bin on the same frame written as a KITTI .bin (16 bytes a point, as
+// the simulator writes its sequences), into a fresh scan and into one kept from the last read
+// (as `lidar_slam run` reads).
+void BM_ReadKittiBin(benchmark::State& state) {
+  if (frame_missing(state)) return;
+  const std::string bin =
+      (std::filesystem::temp_directory_path() / "lidar_slam_bench_frame.bin").string();
+  lidar_slam::write_kitti_bin(bin, lidar_slam::read_pcd(kFrame).points);
+  const bool kept = state.range(0) != 0;
+  lidar_slam::Scan scan;
+  for (auto _ : state) {
+    if (kept) {
+      lidar_slam::read_kitti_bin(bin, scan);
+    } else {
+      scan = lidar_slam::read_kitti_bin(bin);
+    }
+    benchmark::DoNotOptimize(scan.points.data());
+  }
+  std::filesystem::remove(bin);
+}
+BENCHMARK(BM_ReadKittiBin)->ArgName("kept")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

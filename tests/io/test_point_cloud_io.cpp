@@ -104,6 +104,48 @@ TEST(KittiBin, NonFiniteAndOriginPointsAreDroppedAndCounted) {
   EXPECT_EQ(scan.dropped_origin, 1U);
 }
 
+TEST(KittiBin, AReusedScanIsReadExactlyAsAFreshOne) {
+  // Across chunks (4096 records each) and over a scan that held more points, with rings,
+  // times and counts of its own: none of it may leak into the new scan.
+  std::vector<Point> big, small;
+  for (int i = 0; i < 9000; ++i) {
+    big.push_back(make_point(1.F + static_cast<float>(i), 2.F, 3.F, 0.5F));
+  }
+  for (int i = 0; i < 5000; ++i) {
+    small.push_back(make_point(-1.F, static_cast<float>(i) * 0.01F, 0.5F, 0.25F));
+  }
+  const fs::path dir = scratch_dir();
+  const fs::path big_file = dir / "big.bin", small_file = dir / "small.bin";
+  write_kitti_bin(big_file.string(), big);
+  write_kitti_bin(small_file.string(), small);
+  write_file(dir / "dirty.bin", floats({1, 2, 3, 0.1F, kNaN, 1, 1, 0, 0, 0, 0, 0}));
+  Scan reused;
+  reused.points.assign(12000, make_point(7.F, 7.F, 7.F, 7.F, 3, 0.05F));
+  reused.has_ring = reused.has_time = true;
+  reused.index = 9;
+  reused.dropped_origin = 4;
+  for (const fs::path& file : {big_file, small_file, dir / "dirty.bin", big_file}) {
+    read_kitti_bin(file.string(), reused);
+    const Scan fresh = read_kitti_bin(file.string());
+    ASSERT_EQ(reused.points.size(), fresh.points.size()) << file;
+    for (std::size_t i = 0; i < fresh.points.size(); ++i) {
+      ASSERT_EQ(reused.points[i].x, fresh.points[i].x) << file << " point " << i;
+      ASSERT_EQ(reused.points[i].y, fresh.points[i].y);
+      ASSERT_EQ(reused.points[i].z, fresh.points[i].z);
+      ASSERT_EQ(reused.points[i].intensity, fresh.points[i].intensity);
+      ASSERT_EQ(reused.points[i].ring, -1);
+      ASSERT_TRUE(std::isnan(reused.points[i].time));
+    }
+    EXPECT_FALSE(reused.has_ring);
+    EXPECT_FALSE(reused.has_time);
+    EXPECT_EQ(reused.index, 0U);
+    EXPECT_EQ(reused.path, file.string());
+    EXPECT_EQ(reused.dropped_nonfinite, fresh.dropped_nonfinite);
+    EXPECT_EQ(reused.dropped_origin, fresh.dropped_origin);
+  }
+  EXPECT_EQ(small.size(), read_kitti_bin(small_file.string()).points.size());
+}
+
 TEST(KittiBin, EmptyFileIsAnEmptyScan) {
   const fs::path file = scratch_dir() / "empty.bin";
   write_file(file, "");

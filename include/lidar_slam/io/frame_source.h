@@ -45,6 +45,8 @@ class FrameSource {
 
   /// Reads frame i (stamp and index filled in). Throws an input Error on bad data.
   Scan read(std::size_t i) const;
+  /// The same into `scan`, reusing its storage where the format allows (.bin).
+  void read(std::size_t i, Scan& scan) const;
 
  private:
   std::vector<std::string> paths_;

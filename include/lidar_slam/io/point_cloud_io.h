@@ -12,6 +12,8 @@ namespace lidar_slam {
 /// KITTI .bin: float32 x y z reflectance per point, little endian. The size must be a
 /// multiple of 16 bytes.
 Scan read_kitti_bin(const std::string& path);
+/// The same into `scan` (replacing all of it), reusing the storage of its points.
+void read_kitti_bin(const std::string& path, Scan& scan);
 /// PCD v0.5-0.7: ascii, binary, binary_compressed; fields x y z (float), optional intensity
 /// (any type), ring (any integer type), time or t (float or double, seconds in the sweep).
 /// The header is checked against the file size first (a header promising more points than
@@ -22,6 +24,8 @@ Scan read_kitti_bin(const std::string& path);
 Scan read_pcd(const std::string& path);
 /// Dispatches on the extension (.bin or .pcd).
 Scan read_scan(const std::string& path);
+/// The same into `scan` (replacing all of it); a .bin reuses the storage of its points.
+void read_scan(const std::string& path, Scan& scan);
 
 void write_kitti_bin(const std::string& path, const std::vector<Point>& points);
 /// Binary PCD with fields x y z intensity (float32), ring (int16, -1 = none), time (float32,
