@@ -3,7 +3,9 @@
 // backward-shift deletion, for VoxelNeighbours' cells. std::unordered_map spent most of a
 // k-NN query's lookups in its prime-modulo bucket step and node chase; a flat power-of-two
 // table with a multiplicative hash does the same lookup in a few instructions
-// (bench_local_map). Iteration is not offered, so nothing can depend on its order.
+// (bench_local_map). Each key sits next to its value, so a lookup that finds its key has the
+// value in the same cache line: a k-NN query looks up about five cells, most of them cold.
+// Iteration is not offered, so nothing can depend on its order.
 #include <cstddef>
 #include <cstdint>
 #include <utility>
@@ -20,8 +22,8 @@ class CellTable {
   const V* find(std::uint64_t key) const {
     if (size_ == 0) return nullptr;
     for (std::size_t i = home(key);; i = (i + 1) & mask_) {
-      if (keys_[i] == key) return &values_[i];
-      if (keys_[i] == kFree) return nullptr;
+      if (slots_[i].key == key) return &slots_[i].value;
+      if (slots_[i].key == kFree) return nullptr;
     }
   }
   V* find(std::uint64_t key) {
@@ -30,34 +32,34 @@ class CellTable {
 
   /// The value of `key`, default-constructed if it was absent.
   V& operator[](std::uint64_t key) {
-    if (2 * (size_ + 1) > keys_.size()) grow();
+    if (2 * (size_ + 1) > slots_.size()) grow();
     std::size_t i = home(key);
-    for (; keys_[i] != kFree; i = (i + 1) & mask_) {
-      if (keys_[i] == key) return values_[i];
+    for (; slots_[i].key != kFree; i = (i + 1) & mask_) {
+      if (slots_[i].key == key) return slots_[i].value;
     }
-    keys_[i] = key;
+    slots_[i].key = key;
     ++size_;
-    return values_[i];
+    return slots_[i].value;
   }
 
   void erase(std::uint64_t key) {
     if (size_ == 0) return;
     std::size_t i = home(key);
-    for (; keys_[i] != key; i = (i + 1) & mask_) {
-      if (keys_[i] == kFree) return;
+    for (; slots_[i].key != key; i = (i + 1) & mask_) {
+      if (slots_[i].key == kFree) return;
     }
     // Backward shift: pull later entries of the probe run into the hole unless they already
     // sit between their home slot and the hole.
-    for (std::size_t j = (i + 1) & mask_; keys_[j] != kFree; j = (j + 1) & mask_) {
-      const std::size_t h = home(keys_[j]);
+    for (std::size_t j = (i + 1) & mask_; slots_[j].key != kFree; j = (j + 1) & mask_) {
+      const std::size_t h = home(slots_[j].key);
       const bool stays = i <= j ? (i < h && h <= j) : (i < h || h <= j);
       if (stays) continue;
-      keys_[i] = keys_[j];
-      values_[i] = std::move(values_[j]);
+      slots_[i].key = slots_[j].key;
+      slots_[i].value = std::move(slots_[j].value);
       i = j;
     }
-    keys_[i] = kFree;
-    values_[i] = V{};
+    slots_[i].key = kFree;
+    slots_[i].value = V{};
     --size_;
   }
 
@@ -69,23 +71,24 @@ class CellTable {
   }
 
   void grow() {
-    std::vector<std::uint64_t> keys = std::move(keys_);
-    std::vector<V> values = std::move(values_);
-    const std::size_t capacity = keys.empty() ? 64 : 2 * keys.size();
-    keys_.assign(capacity, kFree);
-    values_.clear();
-    values_.resize(capacity);
+    std::vector<Slot> old = std::move(slots_);
+    const std::size_t capacity = old.empty() ? 64 : 2 * old.size();
+    slots_.clear();
+    slots_.resize(capacity);
     mask_ = capacity - 1;
     shift_ = 64;
     for (std::size_t c = capacity; c > 1; c >>= 1) --shift_;
     size_ = 0;
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-      if (keys[i] != kFree) (*this)[keys[i]] = std::move(values[i]);
+    for (Slot& slot : old) {
+      if (slot.key != kFree) (*this)[slot.key] = std::move(slot.value);
     }
   }
 
-  std::vector<std::uint64_t> keys_;
-  std::vector<V> values_;
+  struct Slot {
+    std::uint64_t key = kFree;
+    V value{};
+  };
+  std::vector<Slot> slots_;
   std::size_t mask_ = 0;
   int shift_ = 64;
   std::size_t size_ = 0;
