@@ -12,12 +12,13 @@ FeatureIndex::FeatureIndex(const FeatureCloud& cloud) {
   points_.reserve(cloud.size());
   rows_.reserve(cloud.size());
   for (const FeaturePoint& f : cloud) {
-    // FLANN asserts on NaN coordinates (LeGO-LOAM issue #202), so they never enter the tree.
+    // A NaN coordinate would poison the tree's splits (and made FLANN assert, LeGO-LOAM
+    // issue #202), so such points never enter it.
     if (!f.p.allFinite()) continue;
     points_.push_back(f.p);
     rows_.push_back(f.row);
   }
-  build();
+  tree_ = KdTree3(points_);
 }
 
 FeatureIndex::FeatureIndex(const std::vector<Eigen::Vector3f>& points) {
@@ -26,37 +27,17 @@ FeatureIndex::FeatureIndex(const std::vector<Eigen::Vector3f>& points) {
     if (p.allFinite()) points_.push_back(p);
   }
   rows_.assign(points_.size(), 0);
-  build();
-}
-
-void FeatureIndex::build() {
-  if (points_.empty()) return;
-  coordinates_.resize(points_.size() * 3);
-  for (std::size_t i = 0; i < points_.size(); ++i) {
-    coordinates_[3 * i] = points_[i].x();
-    coordinates_[3 * i + 1] = points_[i].y();
-    coordinates_[3 * i + 2] = points_[i].z();
-  }
-  const flann::Matrix<float> data(coordinates_.data(), points_.size(), 3);
-  tree_ = std::make_unique<flann::Index<flann::L2_Simple<float>>>(
-      data, flann::KDTreeSingleIndexParams(15));
-  tree_->buildIndex();
+  tree_ = KdTree3(points_);
 }
 
 void FeatureIndex::nearest(const Eigen::Vector3f& q, int k, std::vector<int>& indices,
                            std::vector<float>& sq_dists) const {
-  indices.clear();
-  sq_dists.clear();
-  if (!tree_ || !q.allFinite() || k <= 0) return;
-  const auto n =
-      static_cast<std::size_t>(std::min<std::size_t>(static_cast<std::size_t>(k), points_.size()));
-  indices.resize(n);
-  sq_dists.resize(n);
-  float query[3] = {q.x(), q.y(), q.z()};
-  const flann::Matrix<float> queries(query, 1, 3);
-  flann::Matrix<int> index_out(indices.data(), 1, n);
-  flann::Matrix<float> dist_out(sq_dists.data(), 1, n);
-  tree_->knnSearch(queries, index_out, dist_out, n, flann::SearchParams(-1, 0.0F, true));
+  if (!q.allFinite()) {
+    indices.clear();
+    sq_dists.clear();
+    return;
+  }
+  tree_.nearest(q, k, indices, sq_dists);
 }
 
 FeatureSearches::FeatureSearches(const FeatureIndex& index, std::size_t points, int k, bool reuse)
@@ -75,7 +56,7 @@ void FeatureSearches::nearest(std::size_t i, const Eigen::Vector3f& q, std::vect
     const int* kept = kept_.data() + i * stride_;
     ranked_.clear();
     for (int j = 0; j < count_[i]; ++j) {
-      // (q - p), as FLANN's L2_Simple computes it: the same floats.
+      // (q - p), as the tree's search computes it: the same floats.
       insert_best(ranked_, {squared_distance(q, index_.point(kept[j])), kept[j]}, k_);
     }
     const std::size_t n = ranked_.size();

@@ -1,18 +1,11 @@
 #pragma once
-// A k-d tree over feature points (FLANN's single k-d tree, exact search), built once per cloud
-// and queried many times. Keeps the cloud so callers can read the rows of the neighbours.
-//
-// FLANN is used directly rather than through pcl::KdTreeFLANN: Debian's libpcl_kdtree is
-// built with OpenMP, and its per-query parallel region cost about a third of the back end's
-// time on a loaded machine (perf: libgomp + futex wake-ups); FLANN's header-only code compiled
-// here runs the same search serially.
-#include <flann/flann.hpp>
-
+// A k-d tree over feature points (KdTree3, exact search), built once per cloud and queried
+// many times. Keeps the cloud so callers can read the rows of the neighbours.
 #include <Eigen/Core>
-#include <memory>
 #include <utility>
 #include <vector>
 
+#include "lidar_slam/backend/kd_tree3.h"
 #include "lidar_slam/frontend/features.h"
 
 namespace lidar_slam {
@@ -28,17 +21,15 @@ class FeatureIndex {
   const Eigen::Vector3f& point(int i) const { return points_[static_cast<std::size_t>(i)]; }
   int row(int i) const { return rows_[static_cast<std::size_t>(i)]; }
 
-  /// Up to k nearest neighbours of q, nearest first (indices and squared distances).
+  /// Up to k nearest neighbours of q, nearest first (indices and squared distances); equal
+  /// distances in index order.
   void nearest(const Eigen::Vector3f& q, int k, std::vector<int>& indices,
                std::vector<float>& sq_dists) const;
 
  private:
-  void build();
-
   std::vector<Eigen::Vector3f> points_;
   std::vector<int> rows_;
-  std::vector<float> coordinates_;  // n x 3, row-major, what FLANN indexes
-  std::unique_ptr<flann::Index<flann::L2_Simple<float>>> tree_;
+  KdTree3 tree_;
 };
 
 /// The k-nearest searches of one cloud's points in a FeatureIndex through the associations of
@@ -46,7 +37,7 @@ class FeatureIndex {
 /// neighbours than asked and the distance of the next one as a bound, and a point that has
 /// moved less than the margin this leaves ranks its kept neighbours again instead of
 /// searching. The answer is the search's: the same points in the same order (ties between
-/// equal distances, which FLANN orders by discovery, are put in index order).
+/// equal distances in index order).
 class FeatureSearches {
  public:
   static constexpr int kExtra = 3;
