@@ -1,7 +1,8 @@
 // Why the odometry has its own k-d tree (KdTree3): it against FLANN's single k-d tree (leaf
 // size 15, exact search, what FeatureIndex used before) on what the odometry asks of it every
-// scan: build a tree over the scan's ground less-flat points, then find the 1 + 3 nearest of
-// each flat point of the next scan. Real KITTI features (needs the unpacked data).
+// scan: build a tree over the scan's ground less-flat points, then find the 10 + 3 + 1 nearest
+// of each flat point of the next scan (FeatureSearches' question). Real KITTI features (needs the
+// unpacked data).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -50,7 +51,9 @@ bool have_data(benchmark::State& state) {
   return false;
 }
 
-constexpr int kNeighbours = 4;  // the odometry's 1 nearest and 3 kept for re-ranking
+/// The odometry's 10 candidates for LOAM's ring rules, 3 more kept for re-ranking and the
+/// next one's distance as their bound.
+constexpr int kNeighbours = 14;
 
 std::vector<float> flann_coordinates(const std::vector<Eigen::Vector3f>& points) {
   std::vector<float> xyz;

@@ -1,7 +1,8 @@
 // The local map's two costs on real KITTI keyframes: keeping it current as keyframes arrive,
 // and the k-NN queries of scan-to-map matching. VoxelNeighbours (hand-written, incremental) is
-// measured against what it replaced: a FLANN k-d tree (FeatureIndex) rebuilt over the whole
-// de-duplicated map after every keyframe.
+// measured against what it replaced: a k-d tree (FeatureIndex; a FLANN tree then, KdTree3 now,
+// which builds twice as fast: bench_kd_tree) rebuilt over the whole de-duplicated map after
+// every keyframe.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -65,7 +66,7 @@ FeatureIndex rebuild(const std::vector<std::vector<Eigen::Vector3f>>& clouds, st
   return FeatureIndex(map);
 }
 
-void BM_MapUpdateFlannRebuild(benchmark::State& state) {
+void BM_MapUpdateKdTreeRebuild(benchmark::State& state) {
   const auto& clouds = keyframes();
   if (clouds.size() < 2 * kWindow) return state.SkipWithError("no KITTI data");
   std::size_t k = kWindow;
@@ -75,7 +76,7 @@ void BM_MapUpdateFlannRebuild(benchmark::State& state) {
   }
   state.SetLabel("per keyframe, 30-keyframe map");
 }
-BENCHMARK(BM_MapUpdateFlannRebuild)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MapUpdateKdTreeRebuild)->Unit(benchmark::kMillisecond);
 
 void BM_MapUpdateVoxelIncremental(benchmark::State& state) {
   const auto& clouds = keyframes();
@@ -104,7 +105,7 @@ std::vector<Eigen::Vector3f> queries() {
   return q;
 }
 
-void BM_NearestFlann(benchmark::State& state) {
+void BM_NearestKdTree(benchmark::State& state) {
   const auto& clouds = keyframes();
   if (clouds.size() < 2 * kWindow) return state.SkipWithError("no KITTI data");
   const FeatureIndex map = rebuild(clouds, clouds.size() - 1, 0.8);
@@ -116,7 +117,7 @@ void BM_NearestFlann(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * q.size()));
 }
-BENCHMARK(BM_NearestFlann)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NearestKdTree)->Unit(benchmark::kMillisecond);
 
 void BM_NearestVoxel(benchmark::State& state) {
   const auto& clouds = keyframes();

@@ -4,10 +4,10 @@
 //
 // Written here rather than taken from FLANN (which it replaced) because the odometry's use is
 // the worst case for a general library: a tree of a few thousand points rebuilt every scan
-// and queried for 1 + 3 neighbours. Points are stored in leaf order as 16-byte records (the
-// coordinates and the original index), nodes in one array in depth-first order, and a search
-// walks them with a fixed stack and no allocation; bench_local_map's BM_KdTree* compare it
-// with FLANN's single k-d tree on a scan's features.
+// and queried for 10 + 3 + 1 neighbours by a few hundred points. Points are stored in leaf order as
+// 16-byte records (the coordinates and the original index), nodes in one array in depth-first
+// order, and a search walks them with a fixed stack and no allocation; bench_local_map's BM_KdTree*
+// compare it with FLANN's single k-d tree on a scan's features.
 //
 // Ties between equal distances are ranked by the points' indices, so results do not depend
 // on how the tree was built.
