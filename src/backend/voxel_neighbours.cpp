@@ -7,6 +7,8 @@
 #include <emmintrin.h>
 #endif
 
+#include "lidar_slam/common/voxel_means.h"
+
 namespace lidar_slam {
 namespace {
 
@@ -20,8 +22,9 @@ std::uint64_t pack(std::int64_t x, std::int64_t y, std::int64_t z) {
   return u(x) | (u(y) << 21) | (u(z) << 42);
 }
 
+/// floor(v * inverse) without the library call (six a query, six a point inserted).
 std::int64_t voxel(float v, double inverse) {
-  return static_cast<std::int64_t>(std::floor(static_cast<double>(v) * inverse));
+  return voxel_detail::floor_index(static_cast<double>(v) * inverse);
 }
 
 struct Candidate {
