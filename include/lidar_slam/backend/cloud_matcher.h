@@ -89,11 +89,6 @@ class CloudMatcher {
     std::uint32_t count = 0;  ///< candidates kept
     std::optional<Match> found;
   };
-  struct Ranked {
-    RankKey rank;
-    std::uint32_t slot;
-    bool operator<(const Ranked& o) const { return rank < o.rank; }
-  };
 
   void search(std::size_t i, const Eigen::Vector3f& point, const Eigen::Vector3f& world,
               const VoxelNeighbours& map) {
@@ -120,28 +115,32 @@ class CloudMatcher {
   bool rank_again(std::size_t i, const Eigen::Vector3f& point, const Eigen::Vector3f& world) {
     Kept& kept = kept_[i];
     if (kept.bound < 0.0F || kept.count < k_) return false;
+    // Ranked by key alone, 8 bytes: a key-and-slot pair built on the stack and copied as one
+    // 16-byte load stalled on store forwarding, a third of this function's time (perf). The
+    // slot of a ranked candidate is found again from its order, only when it is refitted.
     ranked_.clear();
     const Eigen::Vector3f* c = candidates_.data() + i * stride_;
     const std::uint32_t* o = orders_.data() + i * stride_;
     for (std::uint32_t j = 0; j < kept.count; ++j) {
-      insert_best(ranked_, Ranked{RankKey(squared_distance(c[j], world), o[j]), j}, k_);
+      insert_best(ranked_, RankKey(squared_distance(c[j], world), o[j]), k_);
     }
-    if (!still_nearest(ranked_.back().rank.sq(), (world - kept.searched_at).norm(), kept.bound)) {
+    if (!still_nearest(ranked_.back().sq(), (world - kept.searched_at).norm(), kept.bound)) {
       return false;
     }
     std::uint32_t* chosen = chosen_.data() + i * k_;
-    if (ranked_.back().rank.sq() >= options_.max_sq_dist) {  // the k-th is past the gate
+    if (ranked_.back().sq() >= options_.max_sq_dist) {  // the k-th is past the gate
       kept.found.reset();
       std::fill_n(chosen, k_, kNone);
       return true;
     }
     bool same = true;
-    for (std::size_t j = 0; j < k_; ++j) same = same && chosen[j] == ranked_[j].rank.order();
+    for (std::size_t j = 0; j < k_; ++j) same = same && chosen[j] == ranked_[j].order();
     if (same) return true;  // the same points in the same order: the same fit
     neighbours_.clear();
     for (std::size_t j = 0; j < k_; ++j) {
-      chosen[j] = ranked_[j].rank.order();
-      neighbours_.push_back(c[ranked_[j].slot]);
+      chosen[j] = ranked_[j].order();
+      // Orders are unique in the map, so the kept candidate with this one is the point.
+      neighbours_.push_back(c[std::find(o, o + kept.count, chosen[j]) - o]);
     }
     kept.found = fit_(point, neighbours_, options_);
     return true;
@@ -159,7 +158,7 @@ class CloudMatcher {
   std::vector<Eigen::Vector3f> candidates_;  ///< stride_ a point: its last search's candidates
   std::vector<std::uint32_t> orders_;        ///< their map insertion orders
   std::vector<std::uint32_t> chosen_;        ///< k_ a point: the orders its match was fitted to
-  std::vector<Ranked> ranked_;
+  std::vector<RankKey> ranked_;
   std::vector<Eigen::Vector3f> neighbours_;
   VoxelNeighbours::Neighbours near_;
   std::vector<Match> matches_;
