@@ -27,10 +27,34 @@ std::int64_t voxel(float v, double inverse) {
   return voxel_detail::floor_index(static_cast<double>(v) * inverse);
 }
 
-struct Candidate {
-  RankKey rank;
-  const Eigen::Vector3f* p;
-  bool operator<(const Candidate& o) const { return rank < o.rank; }
+/// The best candidates so far, nearest first: their keys and, in a parallel array, their
+/// points. Two arrays of 8-byte entries rather than one of key-and-pointer pairs: a pair
+/// written as two 8-byte stores and shifted on the next insertion as one 16-byte load stalls
+/// on store forwarding.
+struct Best {
+  std::vector<RankKey> keys;
+  std::vector<const Eigen::Vector3f*> points;
+  std::size_t size = 0;
+
+  void reset(std::size_t limit) {
+    if (keys.size() < limit) {
+      keys.resize(limit);
+      points.resize(limit);
+    }
+    size = 0;
+  }
+  /// insert_best's rule on the two arrays.
+  void insert(RankKey key, const Eigen::Vector3f* p, std::size_t limit) {
+    if (size == limit && !(key < keys[size - 1])) return;
+    if (size < limit) ++size;
+    std::size_t at = size - 1;
+    for (; at > 0 && key < keys[at - 1]; --at) {
+      keys[at] = keys[at - 1];
+      points[at] = points[at - 1];
+    }
+    keys[at] = key;
+    points[at] = p;
+  }
 };
 
 }  // namespace
@@ -173,7 +197,7 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& query, int k, int extra,
     return;
   }
   // The k + extra + 1 best so far, sorted (the last one only bounds next_sq).
-  thread_local std::vector<Candidate> best;
+  thread_local Best best;
   thread_local std::vector<Inside> inside;  // one cell's points within the ball
   static_assert(sizeof(Entry) == 4 * sizeof(float), "within() reads entries as four floats");
   const auto wanted = static_cast<std::size_t>(k);
@@ -188,7 +212,7 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& query, int k, int extra,
   // beyond that half radius); otherwise the full radius is searched again. The first pass
   // then ranked every point within its radius (fewer than k), so the second ranks only those
   // beyond it.
-  best.clear();
+  best.reset(limit);
   float ranked_sq = -1.0F;  // points this near are ranked already
   for (const double radius : {0.5 * radius_, radius_}) {
     const auto max_sq = static_cast<float>(radius * radius);
@@ -212,24 +236,24 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& query, int k, int extra,
           for (std::size_t j = 0; j < m; ++j) {
             if (inside[j].sq <= ranked_sq) continue;
             const Entry& e = entries[inside[j].index];
-            insert_best(best, Candidate{RankKey(inside[j].sq, e.order), &e.p}, limit);
+            best.insert(RankKey(inside[j].sq, e.order), &e.p, limit);
           }
         }
       }
     }
-    if (best.size() >= wanted) break;
+    if (best.size >= wanted) break;
     ranked_sq = max_sq;
   }
-  const std::size_t found = std::min(best.size(), returned);
+  const std::size_t found = std::min(best.size, returned);
   out.points.resize(found);
   out.sq_dists.resize(found);
   out.orders.resize(found);
   for (std::size_t i = 0; i < found; ++i) {
-    out.points[i] = *best[i].p;
-    out.sq_dists[i] = best[i].rank.sq();
-    out.orders[i] = best[i].rank.order();
+    out.points[i] = *best.points[i];
+    out.sq_dists[i] = best.keys[i].sq();
+    out.orders[i] = best.keys[i].order();
   }
-  out.next_sq = best.size() == limit ? best.back().rank.sq() : searched_sq;
+  out.next_sq = best.size == limit ? best.keys[limit - 1].sq() : searched_sq;
 }
 
 }  // namespace lidar_slam
