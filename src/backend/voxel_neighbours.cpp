@@ -115,6 +115,16 @@ std::size_t ball_sse2(const float* f, std::size_t i, std::size_t n, const Eigen:
 }
 #endif
 
+/// Asks for the first cache line of a cell's entries ahead of its scan (more lines were no
+/// faster: a cell holds about a dozen 16-byte entries on the simulated campus).
+inline void prefetch(const void* p) {
+#if defined(__GNUC__)
+  __builtin_prefetch(p);
+#else
+  (void)p;
+#endif
+}
+
 /// Writes the points of `n` entries within sqrt(max_sq) of q to `inside` (room for n);
 /// returns how many.
 std::size_t within(const float* f, std::size_t n, const Eigen::Vector3f& q, float max_sq,
@@ -222,25 +232,39 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& query, int k, int extra,
     const std::int64_t x0 = voxel(lo.x(), inv_cell_), x1 = voxel(hi.x(), inv_cell_);
     const std::int64_t y0 = voxel(lo.y(), inv_cell_), y1 = voxel(hi.y(), inv_cell_);
     const std::int64_t z0 = voxel(lo.z(), inv_cell_), z1 = voxel(hi.z(), inv_cell_);
+    // The cells are looked up first and their entries prefetched, then scanned: a query's
+    // cells are mostly cold, and one cell's misses then overlap the next one's lookup.
+    constexpr std::size_t kBatch = 8;  // a cube of the radius overlaps at most 8 cells
+    const std::vector<Entry>* batch[kBatch];
+    std::size_t batched = 0;
+    const auto scan = [&] {
+      for (std::size_t b = 0; b < batched; ++b) {
+        // Which points lie in the ball first (a few in a hundred), then only those ranked.
+        const std::size_t n = batch[b]->size();
+        if (inside.size() < n) inside.resize(n);
+        const Entry* entries = batch[b]->data();
+        const std::size_t m =
+            within(reinterpret_cast<const float*>(entries), n, q, max_sq, inside.data());
+        for (std::size_t j = 0; j < m; ++j) {
+          if (inside[j].sq <= ranked_sq) continue;
+          const Entry& e = entries[inside[j].index];
+          best.insert(RankKey(inside[j].sq, e.order), &e.p, limit);
+        }
+      }
+      batched = 0;
+    };
     for (std::int64_t x = x0; x <= x1; ++x) {
       for (std::int64_t y = y0; y <= y1; ++y) {
         for (std::int64_t z = z0; z <= z1; ++z) {
           const std::vector<Entry>* cell = cells_.find(pack(x, y, z));
           if (cell == nullptr) continue;
-          // Which points lie in the ball first (a few in a hundred), then only those ranked.
-          const std::size_t n = cell->size();
-          if (inside.size() < n) inside.resize(n);
-          const Entry* entries = cell->data();
-          const std::size_t m =
-              within(reinterpret_cast<const float*>(entries), n, q, max_sq, inside.data());
-          for (std::size_t j = 0; j < m; ++j) {
-            if (inside[j].sq <= ranked_sq) continue;
-            const Entry& e = entries[inside[j].index];
-            best.insert(RankKey(inside[j].sq, e.order), &e.p, limit);
-          }
+          prefetch(cell->data());
+          batch[batched++] = cell;
+          if (batched == kBatch) scan();
         }
       }
     }
+    scan();
     if (best.size >= wanted) break;
     ranked_sq = max_sq;
   }
