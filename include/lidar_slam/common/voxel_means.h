@@ -59,7 +59,11 @@ class VoxelGrouping {
     // the sums are those of sorting every point by (voxel, index)). A slot belongs to this
     // call only when it carries this call's generation, so the table is never cleared.
     std::size_t capacity = 16;
-    while (capacity < 2 * n) capacity *= 2;
+    int shift = 60;  // a slot is the top log2(capacity) bits of the key's product
+    while (capacity < 2 * n) {
+      capacity *= 2;
+      --shift;
+    }
     if (slots_.size() < capacity) slots_.assign(capacity, Slot{});
     if (++generation_ == 0) {  // wrapped: old generations could look current
       std::fill(slots_.begin(), slots_.end(), Slot{});
@@ -72,7 +76,9 @@ class VoxelGrouping {
       const std::uint64_t key = static_cast<std::uint64_t>(
           (((floor_index(v.z()) - low_z) & kMask) << 42) |
           (((floor_index(v.y()) - low_y) & kMask) << 21) | ((floor_index(v.x()) - low_x) & kMask));
-      std::size_t h = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> 20) & mask;
+      // The top bits of the product: lower ones ignore the key's high bits (z), and voxels
+      // stacked along z then shared a slot and probed long runs.
+      std::size_t h = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> shift);
       while (slots_[h].generation == generation_ && slots_[h].key != key) h = (h + 1) & mask;
       Slot& slot = slots_[h];
       if (slot.generation != generation_) {
