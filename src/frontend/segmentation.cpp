@@ -135,8 +135,14 @@ void segment_image(const RangeImage& image, const GroundLabels& ground,
         continue;
       }
       if (ground_cell && col % 5 != 0 && col > 5 && col < cols - 5) continue;
-      out.points.push_back(
-          {cell, row, col, image.range[static_cast<std::size_t>(cell)], ground_cell});
+      // Written field by field into place: a point built on the stack and copied in was
+      // read back with a load wider than its stores, which stalled on store forwarding.
+      SegmentedPoint& p = out.points.emplace_back();
+      p.cell = cell;
+      p.row = row;
+      p.col = col;
+      p.range = image.range[static_cast<std::size_t>(cell)];
+      p.ground = ground_cell;
       ++size;
     }
     out.end_ring_index[static_cast<std::size_t>(row)] = size - 1 - 5;
