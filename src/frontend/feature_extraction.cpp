@@ -110,9 +110,12 @@ void order_region(const SegmentedCloud& cloud, const FeatureBuffers& c,
 }
 
 /// The voxel means of a row's less-flat entries (`entries`, indices into the cloud), appended
-/// to `out`, each with the bookkeeping of its voxel's first member, in the order the voxels
-/// first appear along the row (voxel_means.h). Feature points are made only for those members,
-/// not for the two in three entries a voxel absorbs.
+/// to `out`, each with the bookkeeping of its voxel's first member. Feature points are made
+/// only for those members, not for the two in three entries a voxel absorbs. The voxels come
+/// in the order their first members have along the row, not in pcl::VoxelGrid's (z, y, x)
+/// order that LeGO-LOAM's cloud has: nothing downstream depends on the order but float
+/// rounding, and the sort per row was a tenth of feature extraction (the drifts of the
+/// regression gate moved by at most 0.006 %).
 template <class MakeFeature>
 void append_voxel_means(const RangeImage& image, const SegmentedCloud& cloud,
                         const std::vector<int>& entries, double leaf, MakeFeature feature,

@@ -15,10 +15,10 @@ namespace fs = std::filesystem;
 const std::string kDrive = std::string(LIDAR_SLAM_DATA_DIR) + "/kitti_2011_09_26_drive_0005";
 const std::string kConfig = std::string(LIDAR_SLAM_SOURCE_DIR) + "/configs/hdl64e_kitti.yaml";
 
-// --ground refined: end-point drift measured 0.575 % of the 71.3 m path (0.410 m; the
+// --ground refined: end-point drift measured 0.581 % of the 71.3 m path (0.414 m; the
 // reference itself is only good to about 0.5 m, see the drive's SOURCE.md). The gate is the
 // issue's target, 0.6 %: the run is deterministic, so only a real change moves it.
-constexpr double kDriftBaselinePercent = 0.575;
+constexpr double kDriftBaselinePercent = 0.581;
 constexpr double kDriftGatePercent = 0.6;
 
 class KittiRun : public ::testing::Test {

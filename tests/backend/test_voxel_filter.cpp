@@ -1,29 +1,14 @@
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
-#include <tuple>
-#include <vector>
 
 #include "backend/pcl_voxel_grid.h"
 #include "lidar_slam/backend/voxel_filter.h"
 
 namespace lidar_slam {
 namespace {
-
-/// Points sorted as pcl::VoxelGrid orders its voxels: by the voxel of each (z slowest).
-std::vector<Eigen::Vector3f> in_pcl_order(std::vector<Eigen::Vector3f> points, float leaf) {
-  const auto voxel = [leaf](const Eigen::Vector3f& p) {
-    return std::make_tuple(std::floor(p.z() / leaf), std::floor(p.y() / leaf),
-                           std::floor(p.x() / leaf));
-  };
-  std::sort(points.begin(), points.end(), [&](const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
-    return voxel(a) < voxel(b);
-  });
-  return points;
-}
 
 TEST(VoxelFilter, SameVoxelsAndCentroidsAsPclsVoxelGrid) {
   // A sweep-like cloud: points on rings around a vehicle far from the origin, with noise.
@@ -39,12 +24,11 @@ TEST(VoxelFilter, SameVoxelsAndCentroidsAsPclsVoxelGrid) {
     }
   }
   for (const float leaf : {0.2F, 0.4F, 1.0F}) {
-    // Ours come in the order their voxels first appear, PCL's sorted by voxel: sorted the same
-    // way, they are the same voxels. PCL sums each voxel's points in the order its unstable
-    // sort leaves them, so the means agree to float rounding only (sums of a hundred
-    // coordinates of 300 m).
-    const std::vector<Eigen::Vector3f> ours = in_pcl_order(voxel_filter(points, leaf), leaf);
+    const std::vector<Eigen::Vector3f> ours = voxel_filter(points, leaf);
     const std::vector<Eigen::Vector3f> reference = test::pcl_voxel_grid(points, leaf);
+    // The same voxels in the same order; PCL sums each voxel's points in the order its
+    // unstable sort leaves them, so the means agree to float rounding only (sums of a hundred
+    // coordinates of 300 m).
     ASSERT_EQ(ours.size(), reference.size()) << leaf;
     for (std::size_t i = 0; i < ours.size(); ++i) {
       ASSERT_LT((ours[i] - reference[i]).norm(), 5e-4F) << leaf << " voxel " << i;

@@ -1,5 +1,5 @@
 // VoxelGrouping and voxel_means on hand-checked clouds (tests/backend/test_voxel_filter.cpp
-// compares voxel_filter, built on them, with pcl::VoxelGrid on a sweep-like cloud).
+// compares voxel_means with pcl::VoxelGrid on real sweeps).
 #include "lidar_slam/common/voxel_means.h"
 
 #include <gtest/gtest.h>
@@ -13,7 +13,7 @@ const std::vector<Eigen::Vector3f> kCloud = {
     {0.05F, 0.05F, 0.F},   // voxel A
     {0.25F, 0.F, 0.F},     // voxel B: next in x
     {0.15F, 0.15F, 0.F},   // voxel A again, after B
-    {0.F, 0.F, -0.1F},     // voxel C: lower in z (first in pcl::VoxelGrid's order)
+    {0.F, 0.F, -0.1F},     // voxel C: lower in z, first in pcl::VoxelGrid's (z, y, x) order
     {-0.05F, 0.1F, 0.F}};  // voxel D: lower in x, same y and z as A
 
 TEST(VoxelGrouping, VoxelsInTheOrderTheyFirstAppearWithTheirSumsAndFirstPoints) {
@@ -32,6 +32,9 @@ TEST(VoxelGrouping, VoxelsInTheOrderTheyFirstAppearWithTheirSumsAndFirstPoints) 
     EXPECT_EQ(v[i].count, 1U);
     EXPECT_EQ(v[i].mean(), kCloud[v[i].head]);
   }
+  grouping.sort_pcl_order();
+  const std::vector<std::uint32_t> heads = {v[0].head, v[1].head, v[2].head, v[3].head};
+  EXPECT_EQ(heads, (std::vector<std::uint32_t>{3, 4, 0, 1}));  // C, then D A B along x
 }
 
 TEST(VoxelGrouping, AKeptGroupingForgetsTheLastCloud) {
@@ -56,7 +59,7 @@ TEST(VoxelGrouping, AKeptGroupingForgetsTheLastCloud) {
   EXPECT_TRUE(grouping.voxels().empty());
 }
 
-TEST(VoxelMeans, CopiesTheFirstMemberAndPlacesItAtTheMeanInFirstAppearanceOrder) {
+TEST(VoxelMeans, CopiesTheFirstMemberAndPlacesItAtTheMeanInPclOrder) {
   struct Tagged {
     Eigen::Vector3f p;
     int tag;
@@ -67,12 +70,11 @@ TEST(VoxelMeans, CopiesTheFirstMemberAndPlacesItAtTheMeanInFirstAppearanceOrder)
       cloud, 0.2, [](const Tagged& t) -> const Eigen::Vector3f& { return t.p; },
       [](Tagged& t, const Eigen::Vector3f& mean) { t.p = mean; });
   ASSERT_EQ(out.size(), 4U);
-  EXPECT_EQ(out[0].tag, 0);
-  EXPECT_TRUE(out[0].p.isApprox(Eigen::Vector3f(0.1F, 0.1F, 0.F)));
-  EXPECT_EQ(out[1].tag, 1);
-  EXPECT_EQ(out[1].p, kCloud[1]);
-  EXPECT_EQ(out[2].tag, 3);
-  EXPECT_EQ(out[3].tag, 4);
+  EXPECT_EQ(out[0].tag, 3);
+  EXPECT_EQ(out[1].tag, 4);
+  EXPECT_EQ(out[2].tag, 0);
+  EXPECT_TRUE(out[2].p.isApprox(Eigen::Vector3f(0.1F, 0.1F, 0.F)));
+  EXPECT_EQ(out[3].tag, 1);
 }
 
 }  // namespace

@@ -110,19 +110,19 @@ TEST(Segmentation, GroundIsThinnedToEveryFifthColumnAndTheSeam) {
   EXPECT_EQ(kept, expected);
 }
 
-TEST(VoxelFilter, CentroidPerVoxelInFirstAppearanceOrder) {
+TEST(VoxelFilter, CentroidPerVoxelInIndexOrder) {
   FeatureCloud cloud(4);
   cloud[0].p = {0.05F, 0.05F, 0.F};
-  cloud[1].p = {0.25F, 0.F, 0.F};    // next voxel in x
-  cloud[2].p = {0.15F, 0.15F, 0.F};  // same 0.2 m voxel as [0]
-  cloud[3].p = {0.F, 0.F, -0.1F};    // lower z voxel (first in pcl::VoxelGrid's order)
-  cloud[2].row = 7;
+  cloud[1].p = {0.15F, 0.15F, 0.F};  // same 0.2 m voxel as [0]
+  cloud[2].p = {0.25F, 0.F, 0.F};    // next voxel in x
+  cloud[3].p = {0.F, 0.F, -0.1F};    // lower z voxel: first in (z, y, x) order
+  cloud[1].row = 7;
   const FeatureCloud out = voxel_filter(cloud, 0.2);
   ASSERT_EQ(out.size(), 3U);
-  EXPECT_TRUE(out[0].p.isApprox(Eigen::Vector3f(0.1F, 0.1F, 0.F)));
-  EXPECT_EQ(out[0].row, 0);  // the first member's bookkeeping
-  EXPECT_TRUE(out[1].p.isApprox(cloud[1].p));
-  EXPECT_TRUE(out[2].p.isApprox(cloud[3].p));
+  EXPECT_TRUE(out[0].p.isApprox(cloud[3].p));
+  EXPECT_TRUE(out[1].p.isApprox(Eigen::Vector3f(0.1F, 0.1F, 0.F)));
+  EXPECT_EQ(out[1].row, 0);  // the first member's bookkeeping
+  EXPECT_TRUE(out[2].p.isApprox(cloud[2].p));
 }
 
 TEST(Features, FloorAndBoxSceneFollowsLoamRules) {

@@ -11,9 +11,12 @@
 # OXTS reference eval.reference = ins (configs/hdl64e_kitti.yaml), IMU-to-LiDAR calib applied,
 # alignment origin. Distances: demo 22.358 m, offroad_atv 118.228 m, kitti 71.357 m.
 # Since the figures before (demo 0.056/0.146/0.132, offroad_atv 0.365/0.492/0.322, kitti
-# 0.652/0.581/0.588): voxel means in the order their voxels first appear instead of sorted as
-# pcl::VoxelGrid leaves them (the same voxels and means; only the clouds' order, and with it
-# float rounding, changed). The odometry's own k-d tree left every figure unchanged.
+# 0.652/0.581/0.588): the less-flat rows' voxels in the order they first appear along the row
+# instead of sorted as pcl::VoxelGrid leaves them (the same voxels and means; only the cloud's
+# order, and with it float rounding, changed). The odometry's own k-d tree left every figure
+# unchanged. The same for the map and scan clouds gave demo 0.068/0.142/0.085, offroad_atv
+# 0.406/0.497/0.180, kitti 0.622/0.575/0.576, but the 1000-frame trail 0.684 % instead of
+# 0.458 and the campus 0.191 instead of 0.120, so they keep PCL's order.
 # Before those (demo 0.089/0.100/0.111, offroad_atv 0.330/0.508/1.702, kitti
 # 0.656/0.577/0.590, lego/refined/gpf): the edge map's voxel 0.2 -> 0.4 m by default (the
 # KITTI config already had 0.4), the fits' own eigen-decomposition, the last LM step judged on
@@ -35,14 +38,14 @@
 # offroad_atv 1.024/1.137/1.588, kitti 0.753/0.776/0.759 (lego/refined/gpf).
 sequences:
   demo:
-    lego: {drift_pct: 0.068, tolerance_pct: 0.25}
-    refined: {drift_pct: 0.142, tolerance_pct: 0.25}
-    gpf: {drift_pct: 0.085, tolerance_pct: 0.25}
+    lego: {drift_pct: 0.056, tolerance_pct: 0.25}
+    refined: {drift_pct: 0.146, tolerance_pct: 0.25}
+    gpf: {drift_pct: 0.132, tolerance_pct: 0.25}
   offroad_atv:
-    lego: {drift_pct: 0.406, tolerance_pct: 0.25}
-    refined: {drift_pct: 0.497, tolerance_pct: 0.25}
-    gpf: {drift_pct: 0.180, tolerance_pct: 0.80}
+    lego: {drift_pct: 0.371, tolerance_pct: 0.25}
+    refined: {drift_pct: 0.492, tolerance_pct: 0.25}
+    gpf: {drift_pct: 0.324, tolerance_pct: 0.80}
   kitti_2011_09_26_drive_0005:
-    lego: {drift_pct: 0.622, tolerance_pct: 0.25}
-    refined: {drift_pct: 0.575, tolerance_pct: 0.25}
-    gpf: {drift_pct: 0.576, tolerance_pct: 0.25}
+    lego: {drift_pct: 0.655, tolerance_pct: 0.25}
+    refined: {drift_pct: 0.581, tolerance_pct: 0.25}
+    gpf: {drift_pct: 0.590, tolerance_pct: 0.25}

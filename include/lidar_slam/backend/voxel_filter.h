@@ -1,7 +1,6 @@
 #pragma once
 // Voxel-grid downsampling of map and scan clouds: one centroid per occupied voxel
-// (voxel_means.h; pcl::VoxelGrid's voxels, faster: bench_local_map BM_VoxelFilter*), in the
-// order they first appear in the cloud.
+// (voxel_means.h; pcl::VoxelGrid's result, faster: bench_local_map BM_VoxelFilter*).
 #include <Eigen/Core>
 #include <vector>
 

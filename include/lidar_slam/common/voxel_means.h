@@ -1,12 +1,14 @@
 #pragma once
 // Voxel-grid downsampling: one point per occupied voxel, at the mean of the voxel's points.
-// The voxels pcl::VoxelGrid computes (the grid aligned to multiples of the leaf), with the
-// voxel indices and sums in `Real` (float is PCL's arithmetic; its sums run in the order of
-// its unstable sort, these in point order), without copying the cloud into and out of PCL's
-// point type or a shared_ptr (bench_local_map's BM_VoxelFilter* compare), and in the order
-// the voxels first appear in the cloud rather than sorted by voxel as PCL leaves them: the
-// sort was a fifth of the filter, and no user of the clouds depends on their order (the drifts
-// of the regression gate moved by 0.04 % at most, either way).
+// What pcl::VoxelGrid computes, in its order (z slowest, the grid aligned to multiples of the
+// leaf), with the voxel indices and sums in `Real` (float is PCL's arithmetic; its sums run in
+// the order of its unstable sort, these in point order), and without copying the cloud into
+// and out of PCL's point type or a shared_ptr: bench_local_map's BM_VoxelFilter* compare.
+// (The order costs a fifth of the filter and nothing depends on it but float rounding, yet
+// with the voxels in the order they first appear the simulated drives drifted more, campus
+// 0.120 -> 0.191 % and the 1000-frame trail 0.458 -> 0.684 %, so the map and scan clouds keep
+// it. The less-flat rows skip it, feature_extraction.cpp: that alone moved the gate's drifts
+// by 0.006 % at most.)
 #include <Eigen/Core>
 #include <algorithm>
 #include <cstdint>
@@ -31,7 +33,8 @@ class VoxelGrouping {
  public:
   using Vector = Eigen::Matrix<Real, 3, 1>;
   struct Voxel {
-    /// Voxel indices (z, y, x) from the cloud's lowest corner, 21 bits each.
+    /// Voxel indices (z, y, x) from the cloud's lowest corner, 21 bits each: sorting by it is
+    /// pcl::VoxelGrid's order.
     std::uint64_t key;
     std::uint32_t head;  ///< index of its first point
     std::uint32_t count;
@@ -92,6 +95,14 @@ class VoxelGrouping {
     }
   }
 
+  /// Puts the voxels into pcl::VoxelGrid's order. Only the voxels, far fewer than the points,
+  /// are sorted: sorting the points themselves cost twice PCL's radix sort on an unordered
+  /// HDL-64E sweep.
+  void sort_pcl_order() {
+    std::sort(voxels_.begin(), voxels_.end(),
+              [](const Voxel& a, const Voxel& b) { return a.key < b.key; });  // keys are unique
+  }
+
   const std::vector<Voxel>& voxels() const { return voxels_; }
 
  private:
@@ -105,15 +116,16 @@ class VoxelGrouping {
   std::vector<Voxel> voxels_;
 };
 
-/// The voxel means of `cloud` (finite positions, leaf > 0), in the order the voxels first
-/// appear: each output point is a copy of the first point of its voxel with its position set
-/// to the voxel's mean. `position(p)` gives a point's Eigen::Vector3f, `place(p, mean)` sets it.
+/// The voxel means of `cloud` (finite positions, leaf > 0) in pcl::VoxelGrid's order: each
+/// output point is a copy of the first point of its voxel with its position set to the
+/// voxel's mean. `position(p)` gives a point's Eigen::Vector3f, `place(p, mean)` sets it.
 template <class Real, class P, class Position, class Place>
 std::vector<P> voxel_means(const std::vector<P>& cloud, double leaf, Position position,
                            Place place) {
   thread_local VoxelGrouping<Real> grouping;
   grouping.group(cloud.size(), leaf,
                  [&](std::size_t i) -> const Eigen::Vector3f& { return position(cloud[i]); });
+  grouping.sort_pcl_order();
   std::vector<P> out;
   out.reserve(grouping.voxels().size());
   for (const auto& v : grouping.voxels()) {

@@ -34,9 +34,9 @@ void extract_features(const RangeImage& image, const SegmentedCloud& cloud,
                       FeatureBuffers& buffers);
 
 /// Voxel-grid downsampling: one point per occupied voxel at the centroid of its members,
-/// voxels on a grid aligned to multiples of the leaf, in the order they first appear
-/// (voxel_means.h). The row, column, time and flag of the first member are kept. (The scan
-/// clouds of de-skewed mapping go through it.)
+/// voxels on a grid aligned to multiples of the leaf, in pcl::VoxelGrid's index order (z
+/// slowest, x fastest), without converting to PCL's point type. The row, column, time and flag of
+/// the first member are kept. (The scan clouds of de-skewed mapping go through it.)
 FeatureCloud voxel_filter(const FeatureCloud& cloud, double leaf);
 
 /// The cell of a feature point, for turning range-image cells into FeaturePoints.
