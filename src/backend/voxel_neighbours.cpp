@@ -7,7 +7,7 @@
 #include <emmintrin.h>
 #endif
 
-#include "lidar_slam/common/voxel_means.h"
+#include "lidar_slam/common/floor_index.h"
 
 namespace lidar_slam {
 namespace {
@@ -24,7 +24,7 @@ std::uint64_t pack(std::int64_t x, std::int64_t y, std::int64_t z) {
 
 /// floor(v * inverse) without the library call (six a query, six a point inserted).
 std::int64_t voxel(float v, double inverse) {
-  return voxel_detail::floor_index(static_cast<double>(v) * inverse);
+  return floor_index(static_cast<double>(v) * inverse);
 }
 
 /// The best candidates so far, nearest first: their keys and, in a parallel array, their

@@ -14,29 +14,22 @@
 #include <string>
 #include <thread>
 
+#include "process_scratch.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 const std::string kDrive = std::string(LIDAR_SLAM_DATA_DIR) + "/kitti_2011_09_26_drive_0005";
 const std::string kConfig = std::string(LIDAR_SLAM_SOURCE_DIR) + "/configs/hdl64e_kitti.yaml";
 
-fs::path scratch_root() {
-  return fs::temp_directory_path() / ("lidar_slam_test_run_cli_" + std::to_string(getpid()));
-}
+const lidar_slam::testing::ProcessScratch process_scratch("lidar_slam_test_run_cli_");
+const fs::path& scratch_root() { return process_scratch.root(); }
 
 fs::path scratch(const std::string& name) {
   const fs::path p = scratch_root() / name;
   fs::remove_all(p);
   return p;
 }
-
-/// Removes this process's scratch folders when it ends.
-struct RemoveScratchAtExit {
-  ~RemoveScratchAtExit() {
-    std::error_code ignored;
-    fs::remove_all(scratch_root(), ignored);
-  }
-} remove_scratch_at_exit;
 
 int run(const std::string& args) {
   const std::string cmd = std::string(LIDAR_SLAM_BINARY) + " run --quiet --config " + kConfig +

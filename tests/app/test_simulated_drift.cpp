@@ -14,23 +14,15 @@
 #include <string>
 #include <vector>
 
+#include "process_scratch.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path work_dir() {
-  return fs::temp_directory_path() / ("lidar_slam_test_sim_drift_" + std::to_string(getpid()));
-}
-
-/// The simulated sequences are shared by the tests of one process (ctest runs each test in a
-/// process of its own) and removed when it ends: left behind, they filled the disk (a few
-/// hundred MB a run).
-struct RemoveWorkDirAtExit {
-  ~RemoveWorkDirAtExit() {
-    std::error_code ignored;
-    fs::remove_all(work_dir(), ignored);
-  }
-} remove_work_dir_at_exit;
+/// The simulated sequences are shared by the tests of one process and removed when it ends.
+const lidar_slam::testing::ProcessScratch process_scratch("lidar_slam_test_sim_drift_");
+const fs::path& work_dir() { return process_scratch.root(); }
 
 int shell(const std::string& cmd) {
   const int status = std::system((cmd + " > /dev/null 2>&1").c_str());

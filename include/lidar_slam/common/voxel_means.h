@@ -14,16 +14,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "lidar_slam/common/floor_index.h"
+
 namespace lidar_slam {
-namespace voxel_detail {
-
-/// std::floor to an integer, without the library call (a key takes three per point).
-inline std::int64_t floor_index(double v) {
-  const auto i = static_cast<std::int64_t>(v);
-  return i - (v < static_cast<double>(i) ? 1 : 0);
-}
-
-}  // namespace voxel_detail
 
 /// Points grouped by voxel: each occupied voxel's first point, count and sum, in the order
 /// the voxels first appear. Kept between calls, it allocates nothing once warm (the feature
@@ -46,7 +39,6 @@ class VoxelGrouping {
   /// voxels (leaf > 0).
   template <class Position>
   void group(std::size_t n, double leaf, Position position) {
-    using voxel_detail::floor_index;
     voxels_.clear();
     if (n == 0) return;
     const Real inverse = Real(1) / static_cast<Real>(leaf);
