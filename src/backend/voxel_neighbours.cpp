@@ -27,6 +27,12 @@ std::int64_t voxel(float v, double inverse) {
   return floor_index(static_cast<double>(v) * inverse);
 }
 
+/// The first pass's share of the radius (VoxelNeighbours::nearest). Measured on the simulated
+/// campus, 200 frames: half the radius needed the second pass for 63 % of the surface and
+/// 77 % of the ground queries; 0.65 of it, 30 % and 27 %, for 12 % fewer cell lookups and
+/// entries scanned (0.55 and 0.75 ran as fast as 0.65).
+constexpr double kFirstPass = 0.65;
+
 /// The best candidates so far, nearest first: their keys and, in a parallel array, their
 /// points. Two arrays of 8-byte entries rather than one of key-and-pointer pairs: a pair
 /// written as two 8-byte stores and shifted on the next insertion as one 16-byte load stalls
@@ -216,15 +222,15 @@ void VoxelNeighbours::nearest(const Eigen::Vector3f& query, int k, int extra,
   float searched_sq = 0.0F;
   const Eigen::Vector3f q = query;  // a local: `inside` might alias the caller's point
   // Most queries find their k neighbours well inside the radius (a 10-point ground patch
-  // spans about 0.7 m of a 2 m radius), so half the radius is searched first: it usually
-  // overlaps one or two cells instead of four to eight. When k points lie within it they
+  // spans about 0.7 m of a 2.1 m radius), so a smaller ball is searched first: it overlaps
+  // fewer cells than the full one's four to eight. When k points lie within it they
   // are exactly the k nearest (and what is not returned lies beyond the best returned, or
-  // beyond that half radius); otherwise the full radius is searched again. The first pass
+  // beyond that smaller radius); otherwise the full radius is searched again. The first pass
   // then ranked every point within its radius (fewer than k), so the second ranks only those
   // beyond it.
   best.reset(limit);
   float ranked_sq = -1.0F;  // points this near are ranked already
-  for (const double radius : {0.5 * radius_, radius_}) {
+  for (const double radius : {kFirstPass * radius_, radius_}) {
     const auto max_sq = static_cast<float>(radius * radius);
     searched_sq = max_sq;
     const auto r = static_cast<float>(radius);

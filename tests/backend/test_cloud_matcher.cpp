@@ -86,6 +86,51 @@ TEST(CloudMatcher, KeptCandidatesGiveWhatNewSearchesGive) {
   EXPECT_LT(kept.searches(), static_cast<long>(scan.size() + 6 * 20 + 6 * 50));
 }
 
+// LocalMap searches a margin beyond the gate (1 m here, 0.1 m margin): a point without k map
+// points inside its gate then has all of those within 1.1 m, and while it moves less than the
+// margin it is known to have no match without a search. Points between 0.9 and 1.05 m above
+// the ground have their k-th neighbour on either side of the gate.
+TEST(CloudMatcher, PointsWithoutMatchSearchOnceWhenTheMapSearchesBeyondTheGate) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-8.0F, 8.0F);
+  std::vector<Eigen::Vector3f> cloud;
+  for (int i = 0; i < 20000; ++i) cloud.emplace_back(u(rng), u(rng), 0.0F);
+  VoxelNeighbours map(0.2, 1.1);
+  map.insert(cloud, 0);
+  std::vector<Eigen::Vector3f> scan;
+  for (int i = 0; i < 300; ++i) scan.emplace_back(u(rng) * 0.8F, u(rng) * 0.8F, 0.1F);
+  for (int i = 0; i < 300; ++i) {
+    scan.emplace_back(u(rng) * 0.8F, u(rng) * 0.8F, 0.9F + 0.0005F * static_cast<float>(i));
+  }
+  for (int i = 0; i < 50; ++i) scan.emplace_back(u(rng), u(rng), 30.0F);
+  CloudMatcher<PlaneMatch> kept = plane_matcher(true);
+  CloudMatcher<PlaneMatch> fresh = plane_matcher(false);
+  std::size_t matched = 0;
+  for (int step = 0; step < 6; ++step) {
+    // The points rise 4 mm a step: some of those near the gate lose their match.
+    Pose6 pose = pose_at(0.004 * step, 0.0003 * step);
+    pose[pose6::kZ] = 0.004 * step;
+    const std::vector<PlaneMatch> a = kept.match(scan, pose, map);
+    const std::vector<PlaneMatch> b = fresh.match(scan, pose, map);
+    expect_same_bits(a, b);
+    matched += a.size();
+  }
+  EXPECT_GT(matched, 6U * 350U);  // the low ones and the high ones inside the gate
+  EXPECT_LT(matched, 6U * 500U);  // those far above and the highest have none
+  // Far above everything: one search each with the margin, one each step without it.
+  const std::vector<Eigen::Vector3f> far(scan.end() - 50, scan.end());
+  VoxelNeighbours no_margin(0.2, 1.0);
+  no_margin.insert(cloud, 0);
+  CloudMatcher<PlaneMatch> beyond = plane_matcher(true);
+  CloudMatcher<PlaneMatch> at_gate = plane_matcher(true);
+  for (int step = 0; step < 6; ++step) {
+    EXPECT_TRUE(beyond.match(far, pose_at(0.004 * step, 0.0), map).empty());
+    EXPECT_TRUE(at_gate.match(far, pose_at(0.004 * step, 0.0), no_margin).empty());
+  }
+  EXPECT_EQ(beyond.searches(), 50);
+  EXPECT_EQ(at_gate.searches(), 6 * 50);
+}
+
 TEST(CloudMatcher, PointsThatMoveFarSearchAgainAndStillAgree) {
   const VoxelNeighbours map = ground_and_wall();
   const std::vector<Eigen::Vector3f> scan = scan_points();

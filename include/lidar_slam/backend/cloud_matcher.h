@@ -51,6 +51,7 @@ class CloudMatcher {
     reuse_ = reuse;
     k_ = static_cast<std::size_t>(std::max(options.neighbours, 1));
     stride_ = k_ + kExtra;
+    gate_sq_ = static_cast<float>(options.max_sq_dist);
     kept_.clear();
     searches_ = 0;
   }
@@ -114,7 +115,7 @@ class CloudMatcher {
   /// in the map, and updates its match to what a search would give. False: search.
   bool rank_again(std::size_t i, const Eigen::Vector3f& point, const Eigen::Vector3f& world) {
     Kept& kept = kept_[i];
-    if (kept.bound < 0.0F || kept.count < k_) return false;
+    if (kept.bound < 0.0F) return false;
     // Ranked by key alone, 8 bytes: a key-and-slot pair built on the stack and copied as one
     // 16-byte load stalled on store forwarding, a third of this function's time (perf). The
     // slot of a ranked candidate is found again from its order, only when it is refitted.
@@ -124,11 +125,17 @@ class CloudMatcher {
     for (std::uint32_t j = 0; j < kept.count; ++j) {
       insert_best(ranked_, RankKey(squared_distance(c[j], world), o[j]), k_);
     }
-    if (!still_nearest(ranked_.back().sq(), (world - kept.searched_at).norm(), kept.bound)) {
+    // Either the k-th candidate is provably the k-th nearest, or every map point within the
+    // gate is a candidate (the map searches a margin beyond the gate, LocalMap): then fewer
+    // than k candidates within the gate means no match, as a search would find.
+    const float moved = (world - kept.searched_at).norm();
+    const bool gate_covered = still_nearest(gate_sq_, moved, kept.bound);
+    if (!gate_covered &&
+        (ranked_.size() < k_ || !still_nearest(ranked_.back().sq(), moved, kept.bound))) {
       return false;
     }
     std::uint32_t* chosen = chosen_.data() + i * k_;
-    if (ranked_.back().sq() >= options_.max_sq_dist) {  // the k-th is past the gate
+    if (ranked_.size() < k_ || ranked_.back().sq() >= options_.max_sq_dist) {  // past the gate
       kept.found.reset();
       std::fill_n(chosen, k_, kNone);
       return true;
@@ -153,6 +160,7 @@ class CloudMatcher {
   MapMatchOptions options_;
   bool reuse_ = true;
   std::size_t k_ = 1, stride_ = 1 + kExtra;
+  float gate_sq_ = 1.0F;  ///< options_.max_sq_dist
   long searches_ = 0;
   std::vector<Kept> kept_;
   std::vector<Eigen::Vector3f> candidates_;  ///< stride_ a point: its last search's candidates
