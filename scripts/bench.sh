@@ -54,16 +54,23 @@ if "$build/lidar_slam" simulate --scenario "$here/data_samples/scenarios/offroad
 fi
 
 # The other simulated VLP-16 scenarios, for their rates: a campus with buildings (about four
-# times the off-road trail's features) and the short demo drive.
+# times the off-road trail's features) and the short demo drive. They take a second or two,
+# so each runs BENCH_REPEATS times (default 5) for a median and a range; the repeats must
+# give the same trajectory bytes.
+repeats="${BENCH_REPEATS:-5}"
 for spec in campus_slopes:200 demo:150; do
   name=${spec%%:*}
-  echo "== simulate + run VLP-16 $name" >&2
-  rm -rf "$out/sim_$name" "$out/sim_${name}_run"
+  echo "== simulate + run VLP-16 $name ($repeats runs)" >&2
+  rm -rf "$out/sim_$name" "$out/sim_${name}_run"*
   "$build/lidar_slam" simulate --scenario "$here/data_samples/scenarios/$name.yaml" \
     --frames "${spec##*:}" --out "$out/sim_$name" >/dev/null 2>&1 || continue
-  /usr/bin/time -v -o "$out/sim_${name}_run.time" $one_core "$build/lidar_slam" run --quiet \
-    --config "$out/sim_$name/config.yaml" --input "$out/sim_$name" --out "$out/sim_${name}_run" \
-    2>"$out/sim_${name}_run.log" || continue
+  for r in $(seq 1 "$repeats"); do
+    run="$out/sim_${name}_run"
+    [[ $r -gt 1 ]] && run="$out/sim_${name}_run_$r"
+    /usr/bin/time -v -o "$run.time" $one_core "$build/lidar_slam" run --quiet \
+      --config "$out/sim_$name/config.yaml" --input "$out/sim_$name" --out "$run" \
+      2>"$run.log" || continue 2
+  done
   "$build/lidar_slam" eval --trajectory "$out/sim_${name}_run/trajectory.tum" \
     --gt-poses "$out/sim_$name/poses.tum" --out "$out/sim_${name}_run/eval" >/dev/null 2>&1 || true
 done
@@ -126,14 +133,26 @@ if sim_ok:
     L.append(f"- {r['frames']} frames, wall {r['hz']:.1f} Hz, CPU {r['frames']/c:.1f} Hz, peak RSS {rss_mb(os.path.join(out, 'sim_run.time')):.0f} MB (target < 1024 MB), drift {drift(os.path.join(out, 'sim_run'))} against the simulator's poses")
     L.append("- mean ms per frame: " + ", ".join(f"{k} {v['mean']:.1f}" for k, v in sorted(st.items())) + "\n")
 L.append("### Other simulated VLP-16 scenarios, --ground refined\n")
-L.append("| scenario | frames | wall Hz | CPU Hz | mapping ms | less-flat features | drift |")
-L.append("|---|---|---|---|---|---|---|")
+L.append("Each scenario ran several times in a row; rates are the median over the runs, with the")
+L.append("slowest and fastest run; mapping ms is the median run's.\n")
+L.append("| scenario | frames | runs | wall Hz | wall Hz range | CPU Hz | mapping ms | less-flat features | same trajectory bytes | drift |")
+L.append("|---|---|---|---|---|---|---|---|---|---|")
+def median(v):
+    v = sorted(v); n = len(v)
+    return v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2])
 for name in ["campus_slopes", "demo"]:
-    p = os.path.join(out, f"sim_{name}_run", "run.json")
-    if not os.path.exists(p):
+    first = os.path.join(out, f"sim_{name}_run")
+    if not os.path.exists(os.path.join(first, "run.json")):
         L.append(f"| {name} | failed, see bench-results/sim_{name}_run.log |"); continue
-    r = json.load(open(p)); c = cpu_s(os.path.join(out, f"sim_{name}_run.time"))
-    L.append(f"| {name} | {r['frames']} | {r['hz']:.1f} | {r['frames']/c:.1f} | {r['stage_ms']['mapping']['mean']:.1f} | {r['features_mean']['less_flat']:.0f} | {drift(os.path.join(out, f'sim_{name}_run'))} |")
+    runs = [first]
+    while os.path.exists(os.path.join(out, f"sim_{name}_run_{len(runs) + 1}", "run.json")):
+        runs.append(os.path.join(out, f"sim_{name}_run_{len(runs) + 1}"))
+    rs = [json.load(open(os.path.join(d, "run.json"))) for d in runs]
+    hz = [r["hz"] for r in rs]
+    cpu = [r["frames"] / cpu_s(d + ".time") for r, d in zip(rs, runs)]
+    mid = rs[sorted(range(len(rs)), key=lambda i: hz[i])[len(rs) // 2]]
+    trajectories = {open(os.path.join(d, "trajectory.kitti"), "rb").read() for d in runs}
+    L.append(f"| {name} | {mid['frames']} | {len(rs)} | {median(hz):.1f} | {min(hz):.1f} - {max(hz):.1f} | {median(cpu):.1f} | {mid['stage_ms']['mapping']['mean']:.1f} | {mid['features_mean']['less_flat']:.0f} | {'yes' if len(trajectories) == 1 else 'NO'} | {drift(first)} |")
 L.append("")
 L.append("### Google Benchmark binaries (tests/bench)\n")
 for f in sorted(os.listdir(out)):
