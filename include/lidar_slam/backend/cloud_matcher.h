@@ -112,7 +112,8 @@ class CloudMatcher {
   }
 
   /// Finds point i's k nearest among its kept candidates, if they provably are its k nearest
-  /// in the map, and updates its match to what a search would give. False: search.
+  /// in the map (or provably fewer than k map points lie inside its gate), and updates its
+  /// match to what a search would give. False: search.
   bool rank_again(std::size_t i, const Eigen::Vector3f& point, const Eigen::Vector3f& world) {
     Kept& kept = kept_[i];
     if (kept.bound < 0.0F) return false;
