@@ -117,6 +117,12 @@ class CloudMatcher {
   bool rank_again(std::size_t i, const Eigen::Vector3f& point, const Eigen::Vector3f& world) {
     Kept& kept = kept_[i];
     if (kept.bound < 0.0F) return false;
+    // Either the k-th candidate is provably the k-th nearest, or every map point within the
+    // gate is a candidate (the map searches a margin beyond the gate, LocalMap): then fewer
+    // than k candidates within the gate means no match, as a search would find.
+    const float moved = (world - kept.searched_at).norm();
+    const bool gate_covered = still_nearest(gate_sq_, moved, kept.bound);
+    if (!gate_covered && kept.count < k_) return false;  // nothing to rank that could decide
     // Ranked by key alone, 8 bytes: a key-and-slot pair built on the stack and copied as one
     // 16-byte load stalled on store forwarding, a third of this function's time (perf). The
     // slot of a ranked candidate is found again from its order, only when it is refitted.
@@ -126,15 +132,7 @@ class CloudMatcher {
     for (std::uint32_t j = 0; j < kept.count; ++j) {
       insert_best(ranked_, RankKey(squared_distance(c[j], world), o[j]), k_);
     }
-    // Either the k-th candidate is provably the k-th nearest, or every map point within the
-    // gate is a candidate (the map searches a margin beyond the gate, LocalMap): then fewer
-    // than k candidates within the gate means no match, as a search would find.
-    const float moved = (world - kept.searched_at).norm();
-    const bool gate_covered = still_nearest(gate_sq_, moved, kept.bound);
-    if (!gate_covered &&
-        (ranked_.size() < k_ || !still_nearest(ranked_.back().sq(), moved, kept.bound))) {
-      return false;
-    }
+    if (!gate_covered && !still_nearest(ranked_.back().sq(), moved, kept.bound)) return false;
     std::uint32_t* chosen = chosen_.data() + i * k_;
     if (ranked_.size() < k_ || ranked_.back().sq() >= options_.max_sq_dist) {  // past the gate
       kept.found.reset();
