@@ -76,7 +76,7 @@ for spec in campus_slopes:200 demo:150; do
 done
 
 python3 - "$out" "$doc" "$sim_ok" <<'PY'
-import json, os, re, subprocess, sys, datetime
+import json, os, re, statistics, subprocess, sys, datetime
 out, doc, sim_ok = sys.argv[1], sys.argv[2], sys.argv[3] == "1"
 cpu = "unknown"
 for line in open("/proc/cpuinfo"):
@@ -137,9 +137,6 @@ L.append("Each scenario ran several times in a row; rates are the median over th
 L.append("slowest and fastest run; mapping ms is the median run's.\n")
 L.append("| scenario | frames | runs | wall Hz | wall Hz range | CPU Hz | mapping ms | less-flat features | same trajectory bytes | drift |")
 L.append("|---|---|---|---|---|---|---|---|---|---|")
-def median(v):
-    v = sorted(v); n = len(v)
-    return v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2])
 for name in ["campus_slopes", "demo"]:
     first = os.path.join(out, f"sim_{name}_run")
     if not os.path.exists(os.path.join(first, "run.json")):
@@ -152,7 +149,7 @@ for name in ["campus_slopes", "demo"]:
     cpu = [r["frames"] / cpu_s(d + ".time") for r, d in zip(rs, runs)]
     mid = rs[sorted(range(len(rs)), key=lambda i: hz[i])[len(rs) // 2]]
     trajectories = {open(os.path.join(d, "trajectory.kitti"), "rb").read() for d in runs}
-    L.append(f"| {name} | {mid['frames']} | {len(rs)} | {median(hz):.1f} | {min(hz):.1f} - {max(hz):.1f} | {median(cpu):.1f} | {mid['stage_ms']['mapping']['mean']:.1f} | {mid['features_mean']['less_flat']:.0f} | {'yes' if len(trajectories) == 1 else 'NO'} | {drift(first)} |")
+    L.append(f"| {name} | {mid['frames']} | {len(rs)} | {statistics.median(hz):.1f} | {min(hz):.1f} - {max(hz):.1f} | {statistics.median(cpu):.1f} | {mid['stage_ms']['mapping']['mean']:.1f} | {mid['features_mean']['less_flat']:.0f} | {'yes' if len(trajectories) == 1 else 'NO'} | {drift(first)} |")
 L.append("")
 L.append("### Google Benchmark binaries (tests/bench)\n")
 for f in sorted(os.listdir(out)):
