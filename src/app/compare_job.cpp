@@ -2,9 +2,12 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
+#include "lidar_slam/app/stop_signal.h"
+#include "lidar_slam/common/atomic_file.h"
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/eval/result_json.h"
 
@@ -37,6 +40,33 @@ void check_methods(const std::vector<std::string>& methods) {
   }
 }
 
+/// compare.json says whether the folder is a finished comparison: written with "complete":
+/// false before the first run and replaced only once everything else is written. An
+/// interrupted compare keeps it false and names the methods that finished and the one cut
+/// short (its run.json says how far it got).
+void write_compare_json(const fs::path& dir, const CompareRequest& request,
+                        const CompareOutcome& out, bool complete) {
+  nlohmann::json finished = nlohmann::json::array();
+  for (const MethodRun& m : out.runs) finished.push_back(m.method);
+  const nlohmann::json j = {
+      {"complete", complete},
+      {"sequence", out.sequence},
+      {"methods", request.methods},
+      {"finished", finished},
+      {"interrupted",
+       out.interrupted_method.empty() ? nlohmann::json() : nlohmann::json(out.interrupted_method)},
+      {"command_line", request.command_line}};
+  write_text_atomically((dir / "compare.json").string(), j.dump(2) + "\n");
+}
+
+std::string interrupted_summary(const CompareRequest& request, const CompareOutcome& out) {
+  std::string done;
+  for (const MethodRun& m : out.runs) done += (done.empty() ? "" : ", ") + m.method;
+  return "compare INTERRUPTED during " + out.interrupted_method +
+         " (finished: " + (done.empty() ? "none" : done) + "); no table written, " +
+         request.out_dir + "/compare.json says \"complete\": false\n";
+}
+
 }  // namespace
 
 std::string sequence_name(const std::string& input) {
@@ -59,6 +89,13 @@ CompareOutcome run_compare(const Config& config, const CompareRequest& request) 
   CompareOutcome out;
   out.sequence = request.sequence.empty() ? sequence_name(request.input) : request.sequence;
   if (baseline) check_drift({}, std::nullopt, &*baseline, out.sequence);  // throws if unknown
+  const fs::path dir(request.out_dir);
+  // Held over all runs: a Ctrl-C during one run also stops the runs after it.
+  StopOnSignal stop;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw_input_error(request.out_dir, -1, "cannot create the folder: " + ec.message());
+  write_compare_json(dir, request, out, false);
   std::ostringstream summary;
   for (const std::string& method : request.methods) {
     RunRequest run;
@@ -72,12 +109,21 @@ CompareOutcome run_compare(const Config& config, const CompareRequest& request) 
     run.quiet = request.quiet;
     run.command_line = request.command_line;
     const RunSummary s = run_slam(config, run);
+    if (!s.complete || stop.requested()) {
+      out.interrupted_method = method;
+      break;
+    }
     MethodRun m;
     m.method = method;
     m.hz = s.hz;
     m.frames = s.frames;
     m.result = evaluate(s.trajectory, reference, settings);
     out.runs.push_back(std::move(m));
+  }
+  if (!out.interrupted_method.empty()) {
+    write_compare_json(dir, request, out, false);
+    out.summary = interrupted_summary(request, out);
+    return out;
   }
 
   std::vector<MethodDrift> drifts;
@@ -90,7 +136,6 @@ CompareOutcome run_compare(const Config& config, const CompareRequest& request) 
   out.gate = check_drift(drifts, request.max_drift_pct, baseline ? &*baseline : nullptr,
                          baseline ? out.sequence : std::string());
 
-  const fs::path dir(request.out_dir);
   const std::string title = "compare: " + out.sequence;
   for (const NamedResult& nr : named) {
     const GateResult own =
@@ -129,6 +174,7 @@ CompareOutcome run_compare(const Config& config, const CompareRequest& request) 
                                                    "/errors.csv, the run's files beside them)");
   }
   write_text_file((dir / "config.yaml").string(), dump_config(config));
+  write_compare_json(dir, request, out, true);
   // report.md is the folder's entry point: written last, so it exists only when all else does.
   write_text_file((dir / "report.md").string(),
                   compare_report_markdown(named, out.rows, out.gate, ctx));

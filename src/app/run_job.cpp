@@ -3,13 +3,13 @@
 #include <sys/resource.h>
 
 #include <chrono>
-#include <csignal>
 #include <filesystem>
 #include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "lidar_slam/app/progress.h"
+#include "lidar_slam/app/stop_signal.h"
 #include "lidar_slam/backend/pipeline.h"
 #include "lidar_slam/common/atomic_file.h"
 #include "lidar_slam/common/error.h"
@@ -23,34 +23,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-volatile std::sig_atomic_t g_stop_requested = 0;
-extern "C" void request_stop(int) { g_stop_requested = 1; }
-
-/// SIGINT/SIGTERM only raise a flag while a run is active: the loop finishes the current frame
-/// and writes what it has. The previous handlers come back when the run ends.
-class StopOnSignal {
- public:
-  StopOnSignal() {
-    g_stop_requested = 0;
-    struct sigaction action {};
-    action.sa_handler = request_stop;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &old_int_);
-    sigaction(SIGTERM, &action, &old_term_);
-  }
-  ~StopOnSignal() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  StopOnSignal(const StopOnSignal&) = delete;
-  StopOnSignal& operator=(const StopOnSignal&) = delete;
-  bool requested() const { return g_stop_requested != 0; }
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
 
 struct StageStats {
   double sum = 0.0;

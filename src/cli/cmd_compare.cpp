@@ -116,6 +116,10 @@ Action add_compare_command(CLI::App& app) {
     req.config_file = a->config;
     req.command_line = command_line(sub);
     const CompareOutcome outcome = run_compare(config, req);
+    if (!outcome.interrupted_method.empty()) {
+      std::cerr << "lidar_slam: " << outcome.summary;
+      return exit_code::kInterrupted;
+    }
     std::cout << outcome.summary;
     return outcome.gate.passed() ? exit_code::kOk : exit_code::kRegression;
   };

@@ -87,7 +87,9 @@ void expect_whole(const std::string& name, const fs::path& file, const fs::path&
   }
   const nlohmann::json left = nlohmann::json::parse(bytes(file), nullptr, false);
   ASSERT_FALSE(left.is_discarded()) << name << " is half-written";
-  if (fs::path(name).filename() == "run.json" && !left.value("complete", false)) return;
+  const fs::path file_name = fs::path(name).filename();
+  const bool says_incomplete = left.is_object() && !left.value("complete", false);
+  if ((file_name == "run.json" || file_name == "compare.json") && says_incomplete) return;
   EXPECT_EQ(without_timing(left), without_timing(nlohmann::json::parse(bytes(good)))) << name;
 }
 

@@ -1,7 +1,7 @@
-// Interrupted and failed runs of `lidar_slam run`: Ctrl-C / SIGTERM mid-run leaves a results
-// folder marked incomplete with the frames done so far; an output folder that cannot be
-// written is a clear error (exit 2) that leaves no file presented as complete; the input is
-// only read.
+// Interrupted and failed runs of `lidar_slam run` and `compare`: Ctrl-C / SIGTERM mid-run
+// leaves a results folder marked incomplete with the frames done so far; an output folder that
+// cannot be written is a clear error (exit 2) that leaves no file presented as complete; the input
+// is only read.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
@@ -86,6 +86,40 @@ TEST(Interrupt, SigintMidRunLeavesAnIncompleteFolderWithTheFinishedFrames) {
 
 TEST(Interrupt, SigtermMidRunLeavesAnIncompleteFolderWithTheFinishedFrames) {
   interrupt_after_two_frames(SIGTERM, "sigterm");
+}
+
+// SIGINT during the first method of a compare stops the whole compare: the later methods do
+// not run, the exit code is 130, the cut run and compare.json say "complete": false, and no
+// table or report is written (they would present the partial trajectory as a result).
+TEST(Interrupt, SigintMidCompareStopsEveryMethodAndWritesNoTable) {
+  ASSERT_TRUE(fs::is_directory(kDrive)) << "real data missing: " << kDrive;
+  const fs::path out = scratch("compare") / "out";
+  CliProcess child({"compare", "--config", kSource + "/configs/hdl64e_kitti.yaml", "--input",
+                    kDrive.string(), "--gps", kDrive.string(), "--out", out.string()});
+  ASSERT_TRUE(child.started());
+  ASSERT_TRUE(child.read_until([](const std::string& s) { return frames_done(s) >= 2; }, 300))
+      << child.stderr_text();
+  child.send(SIGINT);
+  EXPECT_EQ(child.wait(300), exit_code::kInterrupted) << child.stderr_text();
+
+  for (const char* name : {"table.md", "table.csv", "table.json", "report.md"}) {
+    EXPECT_FALSE(fs::exists(out / name)) << name << " written by an interrupted compare";
+  }
+  EXPECT_FALSE(fs::exists(out / "refined")) << "the next method ran after the interrupt";
+  EXPECT_FALSE(fs::exists(out / "gpf")) << "the next method ran after the interrupt";
+  std::ifstream run_file(out / "lego" / "run.json");
+  ASSERT_TRUE(run_file) << "no lego/run.json after the interrupt";
+  const nlohmann::json run = nlohmann::json::parse(run_file);
+  EXPECT_EQ(run.at("complete"), false);
+  EXPECT_LT(run.at("frames").get<std::size_t>(), kDriveFrames);
+  std::ifstream compare_file(out / "compare.json");
+  ASSERT_TRUE(compare_file) << "no compare.json: the folder does not say it is incomplete";
+  const nlohmann::json compare = nlohmann::json::parse(compare_file);
+  EXPECT_EQ(compare.at("complete"), false);
+  EXPECT_EQ(compare.at("interrupted"), "lego");
+  EXPECT_TRUE(compare.at("finished").empty());
+  EXPECT_NE(child.stderr_text().find("INTERRUPTED"), std::string::npos) << child.stderr_text();
+  EXPECT_TRUE(part_files(out).empty());
 }
 
 // A short synthetic sequence for the failure cases (they end before the first frame or at

@@ -44,6 +44,9 @@ struct CompareOutcome {
   GateResult gate;
   std::string sequence;
   std::string summary;
+  /// The method whose run a SIGINT/SIGTERM cut short, empty when the compare finished; then
+  /// runs holds only the methods before it and no table or report was written.
+  std::string interrupted_method;
 };
 
 CompareOutcome run_compare(const Config& config, const CompareRequest& request);
