@@ -16,15 +16,13 @@ namespace {
 // Real headers are a few hundred bytes; a file without a DATA line in the first MiB is not
 // a PCD (and must not make us scan gigabytes looking for one).
 constexpr std::uint64_t kMaxHeaderBytes = 1 << 20;
-// PCL sizes its buffer with a 32-bit product of POINTS and the point size.
-constexpr std::uint64_t kPclMaxBytes = std::numeric_limits<std::uint32_t>::max();
 
 struct HeaderFields {
   std::vector<std::string> names;
   std::vector<std::uint64_t> sizes;
   std::vector<char> types;
   std::vector<std::uint64_t> counts;
-  std::int64_t types_line = 0;
+  std::int64_t fields_line = 0, types_line = 0, width_line = 0, points_line = 0;
   std::uint64_t width = 0;
   std::uint64_t height = 1;
   bool has_points = false;
@@ -156,6 +154,7 @@ void parse_header_line(const std::string& key, std::istringstream& words, const 
   constexpr std::uint64_t k32 = std::numeric_limits<std::uint32_t>::max();
   if (key == "FIELDS") {
     for (std::string name; words >> name;) h.names.push_back(name);
+    h.fields_line = at.line;
   } else if (key == "SIZE") {
     h.sizes = parse_counts(words, at, "SIZE", 8);
   } else if (key == "TYPE") {
@@ -166,11 +165,13 @@ void parse_header_line(const std::string& key, std::istringstream& words, const 
   } else if (key == "WIDTH") {
     h.width = parse_single(words, at, "WIDTH", k32);
     h.has_width = true;
+    h.width_line = at.line;
   } else if (key == "HEIGHT") {
     h.height = parse_single(words, at, "HEIGHT", k32);
   } else if (key == "POINTS") {
     layout.points = parse_single(words, at, "POINTS", k32);
     h.has_points = true;
+    h.points_line = at.line;
   } else if (key != "VERSION" && key != "VIEWPOINT") {
     throw_input_error(at.path, at.line,
                       "unknown header line '" + key.substr(0, 40) + "': not a PCD header");
@@ -185,10 +186,13 @@ void finish_header(const HeaderFields& h, const LineCursor& at, PcdLayout& layou
       throw_input_error(at.path, at.line, "the header has neither POINTS nor WIDTH");
     layout.points = h.width * h.height;
   } else if (h.has_width && h.width * h.height != layout.points) {
-    throw_input_error(at.path, at.line,
+    throw_input_error(at.path, h.points_line,
                       "WIDTH x HEIGHT = " + std::to_string(h.width * h.height) +
                           " but POINTS = " + std::to_string(layout.points));
   }
+  layout.fields_line = h.fields_line;
+  layout.types_line = h.types_line;
+  layout.points_line = h.has_points ? h.points_line : h.width_line;
   if (layout.data != "ascii" && layout.data != "binary" && layout.data != "binary_compressed") {
     throw_input_error(at.path, at.line,
                       "DATA '" + layout.data + "' is not ascii, binary or binary_compressed");
@@ -282,21 +286,15 @@ void check_compressed_fits(const std::string& path, std::ifstream& in, const Pcd
 }
 
 // An ascii value takes at least two bytes (a digit and a separator); a header promising
-// more values than that is corrupt whatever the data lines say, and must not size PCL's
-// buffer. Smaller shortfalls are reported from the line count after PCL's read.
+// more values than that is corrupt whatever the data lines say, and must not size a
+// buffer. Smaller shortfalls are reported at the line where the rows run out.
 void check_ascii_bound(const std::string& path, const PcdLayout& l) {
   const std::uint64_t available = l.file_size - l.data_offset;
   if (l.points > (available + 1) / (2 * std::max<std::uint64_t>(l.values, 1))) {
-    throw_input_error_at_offset(path, static_cast<std::int64_t>(l.file_size),
-                                "the header promises " + std::to_string(l.points) +
-                                    " ascii points of " + std::to_string(l.values) +
-                                    " values but only " + std::to_string(available) +
-                                    " bytes of data follow the header");
-  }
-  if (l.points * l.point_step > kPclMaxBytes) {
-    throw_input_error(
-        path, l.data_line,
-        "the header's " + point_phrase(l.points, l.point_step) + " exceed the 4 GiB PCL can read");
+    throw_input_error(path, l.points_line,
+                      "the header promises " + std::to_string(l.points) + " ascii points of " +
+                          std::to_string(l.values) + " values but only " +
+                          std::to_string(available) + " bytes of data follow the header");
   }
 }
 
@@ -315,6 +313,17 @@ PcdLayout check_pcd_layout(const std::string& path) {
   if (layout.data == "binary_compressed") check_compressed_fits(path, in, layout);
   if (layout.data == "ascii") check_ascii_bound(path, layout);
   return layout;
+}
+
+pcl::PCLPointCloud2 packed_blob(const PcdLayout& layout) {
+  pcl::PCLPointCloud2 blob;
+  blob.fields = layout.fields;
+  blob.width = static_cast<std::uint32_t>(layout.points);
+  blob.height = 1;
+  blob.point_step = static_cast<std::uint32_t>(layout.point_step);
+  blob.row_step = static_cast<std::uint32_t>(layout.point_step * layout.points);
+  blob.data.resize(layout.points * layout.point_step);
+  return blob;
 }
 
 }  // namespace lidar_slam::detail

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include <pcl/PCLPointCloud2.h>
 #include <pcl/PCLPointField.h>
 
 namespace lidar_slam::detail {
@@ -19,10 +20,15 @@ struct PcdLayout {
   std::uint64_t data_offset = 0;           ///< first byte after the DATA line
   std::uint64_t file_size = 0;
   std::int64_t data_line = 0;  ///< 1-based line number of the DATA line
+  /// 1-based lines of FIELDS, TYPE and of the point count (POINTS, else WIDTH), for messages.
+  std::int64_t fields_line = 0, types_line = 0, points_line = 0;
 };
 
 /// Parses the text header of path and checks that the promised data fits in the file.
 /// Throws an input Error naming the file and line (header) or byte offset (data).
 PcdLayout check_pcd_layout(const std::string& path);
+
+/// A blob with layout's fields for layout.points packed points, its data zero-filled.
+pcl::PCLPointCloud2 packed_blob(const PcdLayout& layout);
 
 }  // namespace lidar_slam::detail

@@ -1,6 +1,7 @@
 // PCD scans: check_pcd_layout first makes sure the header's promise fits in the file; binary
-// data is then read in one piece, ascii and binary_compressed through PCL's reader; the
-// fields are copied into Points by name, whatever their types.
+// data is then read in one piece, ascii by our own row parser (pcd_ascii.cpp), and only
+// binary_compressed through PCL's reader (its LZF decoder); the fields are copied into Points
+// by name, whatever their types.
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/io/pcd_io.h>
 
@@ -12,6 +13,7 @@
 
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/io/point_cloud_io.h"
+#include "pcd_ascii.h"
 #include "pcd_layout.h"
 #include "point_cloud_io_detail.h"
 
@@ -72,62 +74,21 @@ std::optional<FieldReader> find_field(const pcl::PCLPointCloud2& blob, const std
 }
 
 FieldReader require_float_field(const pcl::PCLPointCloud2& blob, const std::string& name,
-                                const std::string& path) {
+                                const std::string& path, const detail::PcdLayout& layout) {
   const std::optional<FieldReader> field = find_field(blob, name);
-  if (!field) throw_input_error(path, -1, "the PCD has no '" + name + "' field");
+  if (!field) throw_input_error(path, layout.fields_line, "the PCD has no '" + name + "' field");
   if (is_integer_type(field->type)) {
-    throw_input_error(path, -1, "field '" + name + "' must be a float type (TYPE F)");
+    throw_input_error(path, layout.types_line,
+                      "field '" + name + "' must be a float type (TYPE F)");
   }
   return *field;
-}
-
-// Data lines after the header, for the message when PCL finds fewer ascii points than POINTS.
-std::int64_t count_ascii_lines(const std::string& path, const detail::PcdLayout& layout) {
-  std::ifstream in(path, std::ios::binary);
-  in.seekg(static_cast<std::streamoff>(layout.data_offset));
-  std::int64_t lines = 0;
-  for (std::string line; std::getline(in, line);) {
-    if (line.find_first_not_of(" \t\r") != std::string::npos) ++lines;
-  }
-  return lines;
-}
-
-/// Each ASCII row PCL will read must hold exactly the values the header promises: PCL's own
-/// handling of short or long rows misbehaves (fuzz_pcd: a multi-exabyte string allocation,
-/// std::length_error), so such rows are an input error at their line before PCL sees them.
-void check_ascii_rows(const std::string& path, const detail::PcdLayout& layout) {
-  std::ifstream in(path, std::ios::binary);
-  in.seekg(static_cast<std::streamoff>(layout.data_offset));
-  std::int64_t line_number = layout.data_line;
-  std::uint64_t rows = 0;
-  for (std::string line; rows < layout.points && std::getline(in, line);) {
-    ++line_number;
-    std::uint64_t values = 0;
-    for (std::size_t at = line.find_first_not_of(" \t\r"); at != std::string::npos;
-         at = line.find_first_not_of(" \t\r", line.find_first_of(" \t\r", at))) {
-      ++values;
-    }
-    if (values == 0) continue;  // PCL skips blank lines too
-    ++rows;
-    if (values != layout.values) {
-      throw_input_error(path, line_number,
-                        "the row has " + std::to_string(values) + " values, the header promises " +
-                            std::to_string(layout.values) + " per point");
-    }
-  }
 }
 
 // Binary data is the packed points as they are, so one bulk read replaces PCL's copy loop
 // (faster than PCL reading its untyped blob alone, let alone typed points; measured in
 // tests/bench/bench_pcd_read.cpp).
 pcl::PCLPointCloud2 read_binary_blob(const std::string& path, const detail::PcdLayout& layout) {
-  pcl::PCLPointCloud2 blob;
-  blob.fields = layout.fields;
-  blob.width = static_cast<std::uint32_t>(layout.points);
-  blob.height = 1;
-  blob.point_step = static_cast<std::uint32_t>(layout.point_step);
-  blob.row_step = static_cast<std::uint32_t>(layout.point_step * layout.points);
-  blob.data.resize(layout.points * layout.point_step);
+  pcl::PCLPointCloud2 blob = detail::packed_blob(layout);
   std::ifstream in(path, std::ios::binary);
   in.seekg(static_cast<std::streamoff>(layout.data_offset));
   const auto wanted = static_cast<std::streamsize>(blob.data.size());
@@ -139,7 +100,9 @@ pcl::PCLPointCloud2 read_binary_blob(const std::string& path, const detail::PcdL
   return blob;
 }
 
-pcl::PCLPointCloud2 read_blob_with_pcl(const std::string& path, const detail::PcdLayout& layout) {
+// binary_compressed only: check_pcd_layout has checked the block sizes against the file.
+pcl::PCLPointCloud2 read_compressed_with_pcl(const std::string& path,
+                                             const detail::PcdLayout& layout) {
   detail::silence_pcl();
   pcl::PCLPointCloud2 blob;
   Eigen::Vector4f origin;
@@ -150,25 +113,18 @@ pcl::PCLPointCloud2 read_blob_with_pcl(const std::string& path, const detail::Pc
   } catch (const std::bad_alloc&) {
     throw;
   } catch (const std::exception& e) {
-    // PCL throws on some malformed ASCII bodies (std::length_error, found by fuzz_pcd).
-    throw_input_error(
-        path, -1, "PCL could not read the " + layout.data + " data (malformed: " + e.what() + ")");
+    throw_input_error_at_offset(
+        path, static_cast<std::int64_t>(layout.data_offset),
+        std::string("PCL could not read the binary_compressed data (malformed: ") + e.what() + ")");
   }
-  if (layout.data == "ascii") {
-    const std::int64_t lines = count_ascii_lines(path, layout);
-    if (static_cast<std::uint64_t>(lines) != layout.points) {
-      throw_input_error(path, layout.data_line + lines + 1,
-                        "the header promises " + std::to_string(layout.points) +
-                            " points but the data has " + std::to_string(lines) + " lines");
-    }
-  }
-  throw_input_error(path, -1, "PCL could not read the " + layout.data + " data (malformed)");
+  throw_input_error_at_offset(path, static_cast<std::int64_t>(layout.data_offset),
+                              "PCL could not read the binary_compressed data (malformed)");
 }
 
-pcl::PCLPointCloud2 read_blob(const std::string& path, const detail::PcdLayout& layout) {
-  if (layout.data == "binary") return read_binary_blob(path, layout);
-  if (layout.data == "ascii") check_ascii_rows(path, layout);
-  return read_blob_with_pcl(path, layout);
+detail::PcdBody read_body(const std::string& path, const detail::PcdLayout& layout) {
+  if (layout.data == "ascii") return detail::read_ascii_body(path, layout);
+  if (layout.data == "binary") return {read_binary_blob(path, layout), {}};
+  return {read_compressed_with_pcl(path, layout), {}};
 }
 
 struct ScanFields {
@@ -176,21 +132,23 @@ struct ScanFields {
   std::optional<FieldReader> intensity, ring, time;
 };
 
-ScanFields scan_fields(const pcl::PCLPointCloud2& blob, const std::string& path) {
+ScanFields scan_fields(const pcl::PCLPointCloud2& blob, const std::string& path,
+                       const detail::PcdLayout& layout) {
   ScanFields f;
-  f.x = require_float_field(blob, "x", path);
-  f.y = require_float_field(blob, "y", path);
-  f.z = require_float_field(blob, "z", path);
+  f.x = require_float_field(blob, "x", path, layout);
+  f.y = require_float_field(blob, "y", path, layout);
+  f.z = require_float_field(blob, "z", path, layout);
   f.intensity = find_field(blob, "intensity");
   f.ring = find_field(blob, "ring");
   if (f.ring && !is_integer_type(f.ring->type)) {
-    throw_input_error(path, -1, "field 'ring' must be an integer type (TYPE I or U)");
+    throw_input_error(path, layout.types_line,
+                      "field 'ring' must be an integer type (TYPE I or U)");
   }
   for (const char* name : {"time", "t"}) {
     f.time = find_field(blob, name);
     if (!f.time) continue;
     if (is_integer_type(f.time->type)) {
-      throw_input_error(path, -1,
+      throw_input_error(path, layout.types_line,
                         "field '" + std::string(name) + "' must be a float type (seconds, TYPE F)");
     }
     break;
@@ -198,24 +156,26 @@ ScanFields scan_fields(const pcl::PCLPointCloud2& blob, const std::string& path)
   return f;
 }
 
-std::int16_t checked_ring(double ring, std::size_t point, const std::string& path) {
-  // -1 is the "unknown ring" that write_pcd stores for points without one.
-  if (ring < -1.0 || ring > 32767.0) {
-    throw_input_error(
-        path, -1,
-        "point " + std::to_string(point) + ": ring " + std::to_string(ring) + " outside -1..32767");
+// Throws an input Error about point i at its place in the file: its line in ascii data, its
+// first byte in binary data, only its index in compressed data.
+[[noreturn]] void throw_point_error(const std::string& path, const detail::PcdLayout& layout,
+                                    const detail::PcdBody& body, std::size_t i,
+                                    const std::string& message) {
+  const std::string text = "point " + std::to_string(i) + ": " + message;
+  if (i < body.lines.size()) throw_input_error(path, body.lines[i], text);
+  if (layout.data == "binary") {
+    throw_input_error_at_offset(
+        path, static_cast<std::int64_t>(layout.data_offset + i * layout.point_step), text);
   }
-  return static_cast<std::int16_t>(ring);
+  throw_input_error(path, -1, text);
 }
 
-Point point_at(const ScanFields& f, const std::uint8_t* at, std::size_t i,
-               const std::string& path) {
+Point point_at(const ScanFields& f, const std::uint8_t* at) {
   Point p;
   p.x = static_cast<float>(f.x.at(at));
   p.y = static_cast<float>(f.y.at(at));
   p.z = static_cast<float>(f.z.at(at));
   if (f.intensity) p.intensity = static_cast<float>(f.intensity->at(at));
-  if (f.ring) p.ring = checked_ring(f.ring->at(at), i, path);
   if (f.time) p.time = static_cast<float>(f.time->at(at));
   return p;
 }
@@ -224,10 +184,11 @@ Point point_at(const ScanFields& f, const std::uint8_t* at, std::size_t i,
 
 Scan read_pcd(const std::string& path) {
   const detail::PcdLayout layout = detail::check_pcd_layout(path);
-  detail::check_scan_size(path, layout.data_line, layout.points, layout.points * layout.point_step,
-                          "the header promises");
-  const pcl::PCLPointCloud2 blob = read_blob(path, layout);
-  const ScanFields fields = scan_fields(blob, path);
+  detail::check_scan_size(path, layout.points_line, layout.points,
+                          layout.points * layout.point_step, "the header promises");
+  const detail::PcdBody body = read_body(path, layout);
+  const pcl::PCLPointCloud2& blob = body.blob;
+  const ScanFields fields = scan_fields(blob, path, layout);
   const std::size_t n = std::size_t{blob.width} * blob.height;
   if (blob.data.size() < n * blob.point_step) {
     throw Error(ErrorKind::kInternal, "PCD blob holds less data than its header", {path});
@@ -238,7 +199,18 @@ Scan read_pcd(const std::string& path) {
   scan.has_time = fields.time.has_value();
   scan.points.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
-    detail::add_return(scan, point_at(fields, blob.data.data() + i * blob.point_step, i, path));
+    const std::uint8_t* at = blob.data.data() + i * blob.point_step;
+    Point p = point_at(fields, at);
+    if (fields.ring) {
+      const double ring = fields.ring->at(at);
+      // -1 is the "unknown ring" that write_pcd stores for points without one.
+      if (ring < -1.0 || ring > 32767.0) {
+        throw_point_error(path, layout, body, i,
+                          "ring " + std::to_string(ring) + " outside -1..32767");
+      }
+      p.ring = static_cast<std::int16_t>(ring);
+    }
+    detail::add_return(scan, p);
   }
   return scan;
 }

@@ -1,6 +1,6 @@
-// Why read_pcd hand-reads binary PCDs: PCL's reader against the direct bulk read on a real
-// KITTI HDL-64E frame (about 123k points, 2 MB); and the .bin reader on the same points.
-// Needs the unpacked data (`make data`).
+// Why read_pcd hand-reads binary and ASCII PCDs: PCL's reader against the direct bulk read on a
+// real KITTI HDL-64E frame (about 123k points, 2 MB); and the .bin reader on the same points. Needs
+// the unpacked data (`make data`).
 #include <benchmark/benchmark.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
@@ -77,6 +77,26 @@ void BM_ReadKittiBin(benchmark::State& state) {
   std::filesystem::remove(bin);
 }
 BENCHMARK(BM_ReadKittiBin)->ArgName("kept")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// lidar_slam::read_pcd on the same frame written as ASCII by PCL's own writer (8 significant
+// digits, as PCL tools save clouds): the ASCII path is parsed by read_pcd itself.
+void BM_ReadPcdAscii(benchmark::State& state) {
+  if (frame_missing(state)) return;
+  const std::string ascii =
+      (std::filesystem::temp_directory_path() / "lidar_slam_bench_frame_ascii.pcd").string();
+  pcl::PCLPointCloud2 blob;
+  Eigen::Vector4f origin;
+  Eigen::Quaternionf orientation;
+  int version = 0;
+  pcl::PCDReader().read(kFrame, blob, origin, orientation, version);
+  pcl::PCDWriter().writeASCII(ascii, blob, origin, orientation, 8);
+  for (auto _ : state) {
+    const lidar_slam::Scan scan = lidar_slam::read_pcd(ascii);
+    benchmark::DoNotOptimize(scan.points.data());
+  }
+  std::filesystem::remove(ascii);
+}
+BENCHMARK(BM_ReadPcdAscii)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -1,4 +1,5 @@
-// libFuzzer target: PCD files, header and body (read_pcd: our layout check, then PCL).
+// libFuzzer target: PCD files, header and body (read_pcd: our layout check and ASCII parser,
+// PCL for binary_compressed).
 #include <cmath>
 #include <cstddef>
 #include <cstdint>

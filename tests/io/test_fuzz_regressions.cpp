@@ -5,10 +5,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/config/config.h"
@@ -87,6 +89,98 @@ TEST(FuzzRegressionPcd, AsciiBodyThatMakesPclThrowIsAnInputError) {
   const Error e = error_of([&] { read_pcd(path.string()); });
   EXPECT_EQ(e.kind(), ErrorKind::kInput);
   EXPECT_EQ(e.where().file, path.string());
+}
+
+// Issue 26: the finding-2 seed with POINTS 3 changed to POINTS 0. The row check then checked
+// no row, PCL parsed the body anyway and read memory the input never set (segfault in
+// `lidar_slam run`, allocation-size-too-big under ASan). ASCII bodies are now parsed by
+// read_pcd itself; the first row beyond the promised 0 points is the error.
+TEST(FuzzRegressionPcd, Issue26PointsZeroWithRowsIsAnErrorAtTheFirstRow) {
+  const std::string path = std::string(LIDAR_SLAM_SOURCE_DIR) +
+                           "/tests/fuzz/corpus/fuzz_pcd/issue26_points0_segfault.pcd";
+  ASSERT_EQ(fs::file_size(path), 121U);
+  const Error e = error_of([&] { read_pcd(path); });
+  EXPECT_EQ(e.kind(), ErrorKind::kInput);
+  EXPECT_EQ(e.where().file, path);
+  EXPECT_EQ(e.where().line, 7) << e.what();
+  EXPECT_NE(e.message().find("beyond the 0 points"), std::string::npos) << e.what();
+}
+
+// Every variant of the issue-26 input: the header of the crash file (DATA on line 6), then a
+// body; each must be an input Error at the line named, with the fragment in its message.
+struct PcdVariant {
+  const char* name;
+  std::string counts;  ///< the header lines between TYPE and DATA (the crash file: "\nPOINTS 0")
+  std::string body;
+  std::int64_t line;
+  const char* fragment;
+};
+
+std::string crash_header(const std::string& counts) {
+  return "FIELDS x y z ity ring time\nSIZE 4 4 4 4 4 4\nTYPE F F F F U F\n" + counts +
+         "\nDATA ascii 0.7\n";
+}
+
+const std::string kRow = "1.25000000 2.50000000 3.75000000 10.0000000 5 0.10000000\n";
+
+TEST(FuzzRegressionPcd, EveryVariantOfTheIssue26InputIsAnErrorAtItsLine) {
+  const std::vector<PcdVariant> variants = {
+      {"points 0, one row", "\nPOINTS 0", kRow, 7, "beyond the 0 points"},
+      {"points 0, the crash body", "\nPOINTS 0", "FIELDSd \n0\n", 7, "beyond the 0 points"},
+      {"width x height != points", "WIDTH 2\nHEIGHT 1\nPOINTS 3", kRow + kRow + kRow, 6,
+       "WIDTH x HEIGHT = 2 but POINTS = 3"},
+      {"no points line, width x height 2", "WIDTH 2\nHEIGHT 1", kRow + kRow + kRow, 9,
+       "beyond the 2 points"},
+      {"truncated: fewer rows", "\nPOINTS 3", kRow + kRow, 9, "ends after 2 rows"},
+      {"truncated: a short last row", "\nPOINTS 2", kRow + "1.25000000 2.50000000 3.7", 8,
+       "has 3 values"},
+      {"far fewer bytes than points", "\nPOINTS 20", kRow, 5, "only 57 bytes"},
+      {"extra rows", "\nPOINTS 1", kRow + "\n  \r\n" + kRow, 10, "beyond the 1 points"},
+      {"extra value", "\nPOINTS 1", "1 2 3 4 5 0.1 7\n", 7, "has 7 values"},
+      {"word for a number", "\nPOINTS 2", kRow + "1.25 2.5 abc 10 5 0.1\n", 8,
+       "value 3 of the row ('abc', field 'z', TYPE F SIZE 4) is not a number"},
+      {"number with junk", "\nPOINTS 1", "1 2 3 4 5 0.1x\n", 7, "'0.1x'"},
+      {"NUL inside a number", "\nPOINTS 1", std::string("1 2 3\0 4 5 0.1\n", 15), 7,
+       "not a number"},
+      {"negative unsigned", "\nPOINTS 1", "1 2 3 4 -5 0.1\n", 7, "out of range"},
+      {"unsigned beyond 32 bits", "\nPOINTS 1", "1 2 3 4 4294967296 0.1\n", 7, "out of range"},
+      {"fraction in an integer", "\nPOINTS 1", "1 2 3 4 5.5 0.1\n", 7, "not a number"},
+      {"float beyond float32", "\nPOINTS 1", "1e39 2 3 4 5 0.1\n", 7, "out of range"},
+      {"ring beyond int16", "\nPOINTS 1", "1 2 3 4 40000 0.1\n", 7, "ring 40000"},
+      {"a line of 10000 digits", "\nPOINTS 1", std::string(10000, '7') + "\n", 7,
+       "line longer than"},
+  };
+  const fs::path dir = scratch_dir();
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    const PcdVariant& v = variants[i];
+    const fs::path path = dir / ("variant" + std::to_string(i) + ".pcd");
+    write_file(path, crash_header(v.counts) + v.body);
+    const Error e = error_of([&] { read_pcd(path.string()); });
+    EXPECT_EQ(e.kind(), ErrorKind::kInput) << v.name;
+    EXPECT_EQ(e.where().file, path.string()) << v.name;
+    EXPECT_EQ(e.where().line, v.line) << v.name << ": " << e.what();
+    EXPECT_NE(e.message().find(v.fragment), std::string::npos) << v.name << ": " << e.what();
+  }
+}
+
+// The same header with a body that keeps its promise reads, blank lines, CRLF, a '+' sign, an
+// underflowing float (zero, not an error) and a NaN time included; POINTS 0 without rows is
+// an empty scan.
+TEST(FuzzRegressionPcd, Issue26HeaderWithAValidBodyReads) {
+  const fs::path path = scratch_dir() / "valid.pcd";
+  write_file(path, crash_header("\nPOINTS 2") + "\n" + kRow + "  \r\n+4 -5 1e-60 7 32767 nan\r\n");
+  const Scan two = read_pcd(path.string());
+  ASSERT_EQ(two.points.size(), 2U);
+  EXPECT_EQ(two.points[0].x, 1.25F);
+  EXPECT_EQ(two.points[0].ring, 5);
+  EXPECT_EQ(two.points[0].time, 0.1F);
+  EXPECT_EQ(two.points[1].x, 4.F);
+  EXPECT_EQ(two.points[1].y, -5.F);
+  EXPECT_EQ(two.points[1].z, 0.F);
+  EXPECT_EQ(two.points[1].ring, 32767);
+  EXPECT_TRUE(std::isnan(two.points[1].time));
+  write_file(path, crash_header("\nPOINTS 0") + "\n \n");
+  EXPECT_TRUE(read_pcd(path.string()).points.empty());
 }
 
 // fuzz_oxts finding 3: a latitude of 42910211 degrees reached GeographicLib, whose ENU

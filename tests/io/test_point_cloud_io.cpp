@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <random>
 
 #include "lidar_slam/common/error.h"
 #include "scratch_dir.h"
@@ -226,6 +227,40 @@ TEST(Pcd, ReadsAsciiAndDropsNanAndInf) {
   EXPECT_EQ(scan.dropped_origin, 1U);
 }
 
+// read_pcd parses ASCII bodies itself (issue 26); on what PCL writes it must give exactly the
+// values PCL's own reader gives, at any precision and magnitude.
+TEST(Pcd, AsciiWrittenByPclReadsAsPclReadsIt) {
+  std::mt19937 rng(26);
+  std::uniform_real_distribution<float> mantissa(-1.F, 1.F);
+  std::uniform_int_distribution<int> exponent(-30, 30);
+  pcl::PointCloud<pcl::PointXYZI> cloud;
+  for (int i = 0; i < 2000; ++i) {
+    pcl::PointXYZI p;
+    p.x = std::ldexp(mantissa(rng), exponent(rng));
+    p.y = 100.F * mantissa(rng);
+    p.z = std::ldexp(mantissa(rng), -exponent(rng));
+    p.intensity = static_cast<float>(i % 256);
+    cloud.push_back(p);
+  }
+  for (const int precision : {3, 8, 9}) {
+    const fs::path file = scratch_dir() / ("pcl_ascii" + std::to_string(precision) + ".pcd");
+    ASSERT_EQ(pcl::PCDWriter().writeASCII(file.string(), cloud, precision), 0);
+    pcl::PointCloud<pcl::PointXYZI> by_pcl;
+    ASSERT_EQ(pcl::PCDReader().read(file.string(), by_pcl), 0);
+    const Scan scan = read_pcd(file.string());
+    ASSERT_EQ(scan.points.size() + scan.dropped_origin, by_pcl.size()) << precision;
+    std::size_t j = 0;
+    for (const pcl::PointXYZI& p : by_pcl) {
+      if (p.x == 0.F && p.y == 0.F && p.z == 0.F) continue;
+      const Point& q = scan.points[j++];
+      ASSERT_EQ(q.x, p.x) << precision << " point " << j;
+      ASSERT_EQ(q.y, p.y) << precision << " point " << j;
+      ASSERT_EQ(q.z, p.z) << precision << " point " << j;
+      ASSERT_EQ(q.intensity, p.intensity) << precision << " point " << j;
+    }
+  }
+}
+
 TEST(Pcd, ReadsBinaryCompressedWrittenByPcl) {
   const fs::path file = scratch_dir() / "compressed.pcd";
   pcl::PointCloud<pcl::PointXYZI> cloud;
@@ -336,7 +371,7 @@ TEST(Pcd, AsciiWithFewerLinesThanPointsNamesTheLine) {
                        "1.000 2.000 3.000\n4.000 5.000 6.000\n");
   const Error e = input_error_of([&] { read_pcd(file.string()); });
   EXPECT_EQ(e.where().line, 13);  // header is 10 lines, data 2, the missing point on line 13
-  EXPECT_NE(e.message().find("promises 3 points but the data has 2 lines"), std::string::npos)
+  EXPECT_NE(e.message().find("promises 3 points but the data ends after 2 rows"), std::string::npos)
       << e.message();
 }
 

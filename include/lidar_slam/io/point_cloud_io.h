@@ -18,7 +18,9 @@ void read_kitti_bin(const std::string& path, Scan& scan);
 /// (any type), ring (any integer type), time or t (float or double, seconds in the sweep).
 /// The header is checked against the file size first (a header promising more points than
 /// the file holds is an error at the byte where the data ends; absurd counts never reach an
-/// allocation); binary data is then read in one piece, ascii and binary_compressed by PCL.
+/// allocation); binary data is then read in one piece, ascii by read_pcd's own row parser
+/// (every row must hold the header's values, and the file exactly POINTS rows; errors name
+/// the line), binary_compressed by PCL.
 /// Trailing bytes after the declared data are tolerated (the KITTI drive in shared/data has
 /// them).
 Scan read_pcd(const std::string& path);
