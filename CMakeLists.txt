@@ -47,6 +47,11 @@ endforeach()
 find_path(FLANN_INCLUDE_DIR flann/flann.hpp REQUIRED)
 find_library(LZ4_LIBRARY NAMES lz4 REQUIRED)
 find_package(Boost REQUIRED)
+# Velodyne captures (libpcap-dev).
+find_path(PCAP_INCLUDE_DIR pcap/pcap.h REQUIRED)
+find_library(PCAP_LIBRARY NAMES pcap REQUIRED)
+# ROS 2 .db3 bags (libsqlite3-dev).
+find_package(SQLite3 REQUIRED)
 add_library(lidar_slam_pcl INTERFACE)
 target_include_directories(lidar_slam_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIR} ${FLANN_INCLUDE_DIR}
                            ${Boost_INCLUDE_DIRS})
@@ -71,7 +76,8 @@ endfunction()
 
 lidar_slam_layer(common Eigen3::Eigen)
 lidar_slam_layer(config ls_common yaml-cpp)
-lidar_slam_layer(io ls_config lidar_slam_pcl ${GeographicLib_LIBRARIES})
+lidar_slam_layer(io ls_config lidar_slam_pcl ${GeographicLib_LIBRARIES} ${PCAP_LIBRARY}
+                  SQLite::SQLite3)
 lidar_slam_layer(frontend ls_io)
 lidar_slam_layer(backend ls_frontend Ceres::ceres lidar_slam_pcl)
 lidar_slam_layer(eval ls_io nlohmann_json::nlohmann_json)

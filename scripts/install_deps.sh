@@ -10,6 +10,8 @@ packages=(
   libeigen3-dev                      # linear algebra
   libceres-dev                       # least squares (odometry, mapping)
   libgeographiclib-dev               # geodetic -> local ENU
+  libpcap-dev                        # Velodyne pcap captures
+  libsqlite3-dev                     # ROS 2 .db3 bags
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )

@@ -71,10 +71,13 @@ Action add_compare_command(CLI::App& app) {
   sub->add_option("--config", a->config, "config YAML shared by every run")
       ->required()
       ->check(CLI::ExistingFile);
-  sub->add_option("--input", r.input, "sequence folder")->required()->check(CLI::ExistingDirectory);
+  sub->add_option("--input", r.input, "sequence folder or recording (.pcap, .db3)")
+      ->required()
+      ->check(CLI::ExistingPath);
   sub->add_option("--times", r.times_file, "explicit frame times")->check(CLI::ExistingFile);
-  auto* gps = sub->add_option("--gps", r.reference.gps,
-                              "GPS log: KITTI OXTS folder (or drive), NMEA or CSV file");
+  auto* gps =
+      sub->add_option("--gps", r.reference.gps,
+                      "GPS log: KITTI OXTS folder (or drive), NMEA or CSV file, Velodyne .pcap");
   auto* gt = sub->add_option("--gt-poses", r.reference.gt_poses, "ground-truth poses (TUM/KITTI)");
   gps->excludes(gt);
   sub->add_option("--methods", a->methods, "comma-separated: lego,refined,gpf");

@@ -47,7 +47,8 @@ Action add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* sub = app.add_subcommand("run", "run SLAM over a sequence and write a results folder");
   sub->add_option("--config", args->config, "YAML config (see configs/)")->required();
-  sub->add_option("--input", args->request.input, "sequence folder")->required();
+  sub->add_option("--input", args->request.input, "sequence folder or recording (.pcap, .db3)")
+      ->required();
   sub->add_option("--ground", args->request.ground_method, "ground method: lego | refined | gpf")
       ->check(CLI::IsMember({"lego", "refined", "gpf"}));
   sub->add_option("--out", args->request.out_dir, "results folder (created)")->default_val("run");

@@ -14,5 +14,6 @@ Action add_eval_command(CLI::App& app);
 Action add_compare_command(CLI::App& app);
 Action add_ground_command(CLI::App& app);
 Action add_simulate_command(CLI::App& app);
+Action add_info_command(CLI::App& app);
 
 }  // namespace lidar_slam::cli

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   add(cli::add_compare_command);
   add(cli::add_ground_command);
   add(cli::add_simulate_command);
+  add(cli::add_info_command);
 
   try {
     app.parse(argc, argv);

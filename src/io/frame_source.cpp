@@ -181,6 +181,17 @@ FrameSource FrameSource::open(const std::string& input, const FrameSourceOptions
   const fs::path root(input);
   std::error_code ec;
   if (!fs::exists(root, ec)) throw_input_error(input, -1, "no such folder");
+  {
+    if (std::shared_ptr<const RecordingFrames> r = open_recording_frames(input)) {
+      FrameSource source;
+      for (std::size_t i = 0; i < r->size(); ++i) source.paths_.push_back(r->frame_name(i));
+      source.stamps_ = r->stamps();
+      source.time_source_ = r->time_source();
+      source.frames_dir_ = input;
+      source.recording_ = std::move(r);
+      return source;
+    }
+  }
   if (!is_dir(root)) throw_input_error(input, -1, "not a folder (give the folder of the frames)");
   const Layout layout = detect_layout(root);
   FrameSource source;
@@ -205,7 +216,11 @@ void FrameSource::read(std::size_t i, Scan& scan) const {
     throw Error(ErrorKind::kInternal, "frame " + std::to_string(i) + " of " +
                                           std::to_string(paths_.size()) + " requested");
   }
-  read_scan(paths_[i], scan);
+  if (recording_) {
+    recording_->read(i, scan);
+  } else {
+    read_scan(paths_[i], scan);
+  }
   scan.index = i;
   scan.stamp = stamps_[i];
 }

@@ -5,6 +5,8 @@
 
 #include "csv_text.h"
 #include "lidar_slam/common/error.h"
+#include "lidar_slam/io/velodyne_gps.h"
+#include "point_cloud_io_detail.h"
 
 namespace lidar_slam {
 
@@ -157,6 +159,8 @@ GpsLog read_gps_log(const std::string& path, const GpsReadOptions& options) {
     throw_input_error(path, -1,
                       "folder is not a KITTI OXTS folder (no data/ + timestamps.txt, no oxts/)");
   }
+  const std::string ext = detail::lower_extension(path);
+  if (ext == ".pcap" || ext == ".pcapng") return read_velodyne_pcap_gps(path, options);
   return starts_like_nmea(path) ? read_nmea(path, options) : read_gps_csv(path, options);
 }
 

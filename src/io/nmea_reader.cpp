@@ -11,6 +11,7 @@
 #include "lidar_slam/io/gps_log.h"
 #include "lidar_slam/io/nmea_sentence.h"
 #include "lidar_slam/io/time_parse.h"
+#include "nmea_lines.h"
 
 namespace lidar_slam {
 namespace {
@@ -28,6 +29,8 @@ struct Gga {
 struct RmcDate {
   double day_start = 0.0;  ///< epoch seconds of the date's midnight
   double time_of_day = 0.0;
+  /// Its position (no height: RMC has none), used when the log has no GGA at all.
+  GpsFix fix;
 };
 
 // Everything a reader collects in one pass over the file.
@@ -36,6 +39,8 @@ struct Sentences {
   std::vector<RmcDate> dates;
   std::size_t rows = 0;
   std::map<std::string, std::size_t> dropped;
+  std::size_t rmc_rows = 0;                        ///< RMC sentences, rows when no GGA
+  std::map<std::string, std::size_t> rmc_dropped;  ///< RMCs without a position
 };
 
 class LineParser {
@@ -123,8 +128,22 @@ std::optional<Gga> parse_gga(const Fields& f, const LineParser& p, std::size_t l
   return g;
 }
 
-// RMC: 1 time, 9 date ddmmyy. Only the date is used (positions come from GGA).
-std::optional<RmcDate> parse_rmc(const Fields& f, const LineParser& p) {
+// RMC's position: 2 status (A valid), 3-6 lat/lon, 12 mode (NMEA 2.3: A autonomous,
+// D differential; E estimated, N none).
+FixQuality rmc_fix(const Fields& f) {
+  if (empty_field(f, 2) || csv_text::trim(f[2]) != "A" || empty_field(f, 3) || empty_field(f, 5)) {
+    return FixQuality::kNone;
+  }
+  if (empty_field(f, 12)) return FixQuality::kSingle;
+  const std::string_view mode = csv_text::trim(f[12]);
+  if (mode == "D") return FixQuality::kDgps;
+  return mode == "A" ? FixQuality::kSingle : FixQuality::kNone;
+}
+
+// RMC: 1 time, 9 date ddmmyy. The date dates the GGAs; the position serves only logs
+// without GGA.
+std::optional<RmcDate> parse_rmc(const Fields& f, const LineParser& p, std::size_t line,
+                                 Sentences& s) {
   if (f.size() < 10) p.fail("RMC has " + std::to_string(f.size()) + " fields, expected 12+");
   if (empty_field(f, 9) || empty_field(f, 1)) return std::nullopt;
   const std::string_view d = csv_text::trim(f[9]);
@@ -139,6 +158,15 @@ std::optional<RmcDate> parse_rmc(const Fields& f, const LineParser& p) {
   RmcDate r;
   r.day_start = static_cast<double>(days_from_civil(year, month, day)) * kDay;
   r.time_of_day = p.time_of_day(f, 1);
+  ++s.rmc_rows;
+  r.fix.fix = rmc_fix(f);
+  r.fix.line = line;
+  if (r.fix.fix == FixQuality::kNone) {
+    ++s.rmc_dropped[drop_reason::kNoFix];
+  } else {
+    r.fix.lat_deg = p.angle(f, 3, 90.0, 'N', 'S');
+    r.fix.lon_deg = p.angle(f, 5, 180.0, 'E', 'W');
+  }
   return r;
 }
 
@@ -157,9 +185,9 @@ void apply_gst(const Fields& f, const LineParser& p, Sentences& s) {
   last.fix.accuracy_m = std::sqrt(0.5 * (sd_lat * sd_lat + sd_lon * sd_lon));
 }
 
-Sentences scan_sentences(const std::string& path) {
+Sentences scan_sentences(const std::string& path, const std::vector<csv_text::TextLine>& lines) {
   Sentences s;
-  for (const auto& line : csv_text::read_text_lines(path)) {
+  for (const auto& line : lines) {
     if (csv_text::trim(line.text).empty()) continue;
     const auto framed = nmea_unframe(line.text);
     if (!framed) {
@@ -185,7 +213,7 @@ Sentences scan_sentences(const std::string& path) {
         s.ggas.push_back(*g);
       }
     } else if (type == "RMC") {
-      if (auto r = parse_rmc(f, p)) s.dates.push_back(*r);
+      if (auto r = parse_rmc(f, p, line.number, s)) s.dates.push_back(*r);
     } else if (type == "GST") {
       apply_gst(f, p, s);
     }
@@ -203,10 +231,30 @@ double dated_stamp(const Gga& g, const RmcDate& date) {
   return stamp;
 }
 
+// A log of RMC only (as a Velodyne's GPS input gets): the RMC positions, at height 0.
+std::vector<GpsFix> rmc_candidates(const Sentences& s, GpsLog& log) {
+  log.rows_read = s.rows + s.rmc_rows;
+  for (const auto& [reason, count] : s.rmc_dropped) log.dropped[reason] += count;
+  log.notes.push_back("no GGA sentence: positions from RMC, which has no height (taken as 0)");
+  std::vector<GpsFix> candidates;
+  for (const RmcDate& r : s.dates) {
+    if (r.fix.fix == FixQuality::kNone) continue;
+    GpsFix fix = r.fix;
+    fix.stamp = r.day_start + r.time_of_day;
+    candidates.push_back(fix);
+  }
+  return candidates;
+}
+
 }  // namespace
 
 GpsLog read_nmea(const std::string& path, const GpsReadOptions& options) {
-  Sentences s = scan_sentences(path);
+  return read_nmea_lines(path, csv_text::read_text_lines(path), options);
+}
+
+GpsLog read_nmea_lines(const std::string& path, const std::vector<csv_text::TextLine>& lines,
+                       const GpsReadOptions& options) {
+  Sentences s = scan_sentences(path, lines);
   GpsLog log;
   log.path = path;
   log.format = "nmea";
@@ -215,6 +263,10 @@ GpsLog read_nmea(const std::string& path, const GpsReadOptions& options) {
   log.dated = !s.dates.empty();
   if (!log.dated) {
     log.notes.push_back("no RMC sentence: stamps are seconds of day, without a date");
+  }
+  if (s.ggas.empty() && s.rmc_rows > 0) {
+    accept_fixes(rmc_candidates(s, log), options, log);
+    return log;
   }
   if (s.ggas.empty() && log.dropped.empty()) {
     log.notes.push_back("no GGA sentence: NMEA positions are read from GGA only");

@@ -147,12 +147,21 @@ TEST(NmeaReader, MalformedNumberIsAnErrorWithLine) {
   }
 }
 
-TEST(NmeaReader, RmcOnlyLogSaysWhyItHasNoFixes) {
+// A log of RMC alone (what a Velodyne's GPS input gets) has its positions from RMC, at
+// height 0 (RMC has none), and says so.
+TEST(NmeaReader, RmcOnlyLogTakesItsPositionsFromRmc) {
   const GpsLog log = read(std::string(kRmc) + "\n");
-  EXPECT_TRUE(log.fixes.empty());
-  EXPECT_EQ(log.rows_read, 0u);
+  ASSERT_EQ(log.fixes.size(), 1u);
+  EXPECT_NEAR(log.fixes[0].lat_deg, 48.0 + 7.038 / 60.0, 1e-12);
+  EXPECT_NEAR(log.fixes[0].lon_deg, 11.0 + 31.0 / 60.0, 1e-12);
+  EXPECT_EQ(log.fixes[0].alt_m, 0.0);
+  EXPECT_EQ(log.rows_read, 1u);
   ASSERT_EQ(log.notes.size(), 1u);
-  EXPECT_NE(log.notes[0].find("GGA"), std::string::npos);
+  EXPECT_NE(log.notes[0].find("positions from RMC"), std::string::npos);
+  // Status V (no fix) is dropped as such.
+  const GpsLog void_log = read(line("GPRMC,123519,V,4807.038,N,01131.000,E,,,230394,,"));
+  EXPECT_TRUE(void_log.fixes.empty());
+  EXPECT_EQ(dropped(void_log, drop_reason::kNoFix), 1u);
 }
 
 TEST(NmeaReader, BannerBeforeTheSentencesIsStillNmea) {

@@ -2,10 +2,12 @@
 // A scan sequence on disk, streamed frame by frame: only the file list and the frame times
 // are held in memory, never the clouds of the whole sequence.
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "lidar_slam/common/scan.h"
+#include "lidar_slam/io/recording_frames.h"
 
 namespace lidar_slam {
 
@@ -23,6 +25,8 @@ struct FrameSourceOptions {
 /// oxts/timestamps.txt (KITTI sync data: frame i is OXTS record i), i * scan period.
 /// A times file must hold one strictly increasing time per frame; decreasing or duplicate
 /// times are input errors at their line (the file must be fixed, not guessed around).
+/// A recording file (see open_recording_frames: a Velodyne .pcap) is read through its own
+/// reader, which sets the times; paths() then holds the frames' names.
 class FrameSource {
  public:
   static FrameSource open(const std::string& input, const FrameSourceOptions& options = {});
@@ -55,6 +59,7 @@ class FrameSource {
   std::string labels_dir_;
   std::string calib_dir_;
   std::string frames_dir_;
+  std::shared_ptr<const RecordingFrames> recording_;  // set for a recording file
 };
 
 }  // namespace lidar_slam

@@ -79,7 +79,9 @@ constexpr const char* kNotASentence = "not an NMEA sentence";
 }  // namespace drop_reason
 
 /// Detects the format: a folder with data/*.txt + timestamps.txt (or a drive folder with
-/// oxts/) is OXTS; a file whose lines start with '$' is NMEA; otherwise CSV with a header.
+/// oxts/) is OXTS; a .pcap/.pcapng file is a Velodyne capture whose position packets hold
+/// NMEA (velodyne_gps.h); a file whose lines start with '$' is NMEA; otherwise CSV with a
+/// header.
 GpsLog read_gps_log(const std::string& path, const GpsReadOptions& options = {});
 
 /// The readers behind read_gps_log, for callers that know the format.

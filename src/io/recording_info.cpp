@@ -1,0 +1,84 @@
+#include "lidar_slam/io/recording_info.h"
+
+#include "lidar_slam/common/error.h"
+#include "lidar_slam/io/gps_log.h"
+#include "lidar_slam/io/velodyne_sweeps.h"
+#include "point_cloud_io_detail.h"
+
+namespace lidar_slam {
+namespace {
+
+// The shipped config of the sensor, for the printed commands.
+std::string config_of(VelodyneModel model) {
+  switch (model) {
+    case VelodyneModel::kHdl32e:
+      return "configs/hdl32e.yaml";
+    case VelodyneModel::kVlp16:
+      return "configs/vlp16.yaml";
+    default:
+      return "CONFIG.yaml";  // no shipped config: sensor rows and elevations to fill in
+  }
+}
+
+void add_sweeps(const VelodyneSweeps& sweeps, RecordingInfo& info) {
+  const VelodyneCaptureSummary& s = sweeps.summary();
+  info.sensor = std::string(velodyne_model_name(s.model)) + ", " +
+                velodyne_return_mode_name(s.mode) + " return";
+  info.data_packets = s.data_packets;
+  info.frames = sweeps.size();
+  info.first_stamp = sweeps.stamps().front();
+  info.last_stamp = sweeps.stamps().back();
+  info.time_source = sweeps.time_source();
+  info.skipped = s.skipped;
+  info.config = config_of(s.model);
+}
+
+void add_pcap_gps(RecordingInfo& info) {
+  try {
+    const GpsLog log = read_gps_log(info.path);
+    info.gps_fixes = log.fixes.size();
+    info.gps_note = log.notes.empty() ? "" : log.notes.back();
+    for (const GpsFix& f : log.fixes) {
+      const bool inside = f.stamp >= info.first_stamp && f.stamp <= info.last_stamp;
+      info.gps_fixes_during_sweeps += inside ? 1 : 0;
+    }
+  } catch (const Error& e) {
+    if (e.kind() != ErrorKind::kInput) throw;
+    info.gps_note = e.message();
+  }
+}
+
+}  // namespace
+
+RecordingInfo inspect_recording(const std::string& path) {
+  RecordingInfo info;
+  info.path = path;
+  const std::string ext = detail::lower_extension(path);
+  const std::string quoted = "'" + path + "'";
+  if (ext == ".pcap" || ext == ".pcapng") {
+    info.format = "Velodyne pcap";
+    add_sweeps(VelodyneSweeps(open_pcap_packets(path)), info);
+    add_pcap_gps(info);
+    info.commands.push_back("lidar_slam run --config " + info.config + " --input " + quoted +
+                            " --out run");
+    // A drift comparison needs fixes while the sweeps run (two at least, to interpolate).
+    if (info.gps_fixes_during_sweeps >= 2) {
+      info.commands.push_back("lidar_slam compare --config " + info.config + " --input " + quoted +
+                              " --gps " + quoted + " --out compare");
+    }
+    return info;
+  }
+  const Ros2Db3 bag(path);
+  info.format = "ROS 2 bag (sqlite3)";
+  info.topics = bag.topics();
+  for (const BagTopic& t : info.topics) {
+    if (t.type != "velodyne_msgs/msg/VelodyneScan") continue;
+    add_sweeps(VelodyneSweeps(open_ros2_velodyne_packets(path, t.name)), info);
+    info.commands.push_back("lidar_slam run --config " + info.config + " --input " + quoted +
+                            " --out run");
+    break;
+  }
+  return info;
+}
+
+}  // namespace lidar_slam

@@ -1,0 +1,145 @@
+#include "lidar_slam/io/ros2_bag.h"
+
+#include <sqlite3.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+
+#include "lidar_slam/common/error.h"
+
+namespace lidar_slam {
+
+struct Ros2Db3::Db {
+  sqlite3* db = nullptr;
+  sqlite3_stmt* messages = nullptr;
+  ~Db() {
+    if (messages != nullptr) sqlite3_finalize(messages);
+    if (db != nullptr) sqlite3_close(db);
+  }
+};
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A bag folder names its storage files in metadata.yaml (relative_file_paths).
+std::string db3_of(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_directory(path, ec)) return path;
+  const fs::path meta = fs::path(path) / "metadata.yaml";
+  if (!fs::is_regular_file(meta, ec)) {
+    throw_input_error(path, -1, "folder without metadata.yaml: not a ROS 2 bag");
+  }
+  try {
+    const YAML::Node info = YAML::LoadFile(meta.string())["rosbag2_bagfile_information"];
+    const std::string storage = info["storage_identifier"].as<std::string>("");
+    if (storage != "sqlite3") {
+      throw_input_error(meta.string(), -1, "storage '" + storage + "' is not sqlite3");
+    }
+    const YAML::Node files = info["relative_file_paths"];
+    if (!files || files.size() != 1) {
+      throw_input_error(meta.string(), -1, "a bag split over several files is not read yet");
+    }
+    return (fs::path(path) / files[0].as<std::string>()).string();
+  } catch (const YAML::Exception& e) {
+    throw_input_error(meta.string(), e.mark.line + 1, std::string("not valid YAML: ") + e.what());
+  }
+}
+
+[[noreturn]] void sql_fail(sqlite3* db, const std::string& path, const std::string& doing) {
+  throw_input_error(
+      path, -1, "not a readable rosbag2 sqlite3 file (" + doing + ": " + sqlite3_errmsg(db) + ")");
+}
+
+sqlite3_stmt* prepare(sqlite3* db, const std::string& path, const char* sql) {
+  sqlite3_stmt* s = nullptr;
+  if (sqlite3_prepare_v2(db, sql, -1, &s, nullptr) != SQLITE_OK) sql_fail(db, path, sql);
+  return s;
+}
+
+std::string text_column(sqlite3_stmt* s, int i) {
+  const unsigned char* t = sqlite3_column_text(s, i);
+  return t != nullptr ? reinterpret_cast<const char*>(t) : "";
+}
+
+std::vector<BagTopic> read_topics(sqlite3* db, const std::string& path) {
+  std::vector<BagTopic> topics;
+  sqlite3_stmt* s = prepare(db, path, "SELECT id, name, type, serialization_format FROM topics");
+  int rc;
+  while ((rc = sqlite3_step(s)) == SQLITE_ROW) {
+    topics.push_back(
+        {text_column(s, 1), text_column(s, 2), text_column(s, 3), sqlite3_column_int64(s, 0), 0});
+  }
+  sqlite3_finalize(s);
+  if (rc != SQLITE_DONE) sql_fail(db, path, "reading topics");
+  s = prepare(db, path, "SELECT topic_id, COUNT(*) FROM messages GROUP BY topic_id");
+  while ((rc = sqlite3_step(s)) == SQLITE_ROW) {
+    for (BagTopic& t : topics) {
+      if (t.id == sqlite3_column_int64(s, 0)) t.messages = sqlite3_column_int64(s, 1);
+    }
+  }
+  sqlite3_finalize(s);
+  if (rc != SQLITE_DONE) sql_fail(db, path, "counting messages");
+  return topics;
+}
+
+}  // namespace
+
+std::string list_topics(const std::vector<BagTopic>& topics) {
+  if (topics.empty()) return "no topics";
+  std::string out;
+  for (const BagTopic& t : topics) {
+    if (!out.empty()) out += ", ";
+    out += t.name + " (" + t.type + ", " + std::to_string(t.messages) + " messages)";
+  }
+  return out;
+}
+
+Ros2Db3::Ros2Db3(const std::string& path) : db_(std::make_unique<Db>()), path_(db3_of(path)) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path_, ec)) throw_input_error(path_, -1, "no such file");
+  if (sqlite3_open_v2(path_.c_str(), &db_->db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    sql_fail(db_->db, path_, "opening");
+  }
+  topics_ = read_topics(db_->db, path_);
+}
+
+Ros2Db3::~Ros2Db3() = default;
+
+const BagTopic& Ros2Db3::find_topic(const std::string& name, const std::string& type) const {
+  const BagTopic* found = nullptr;
+  std::size_t of_type = 0;
+  for (const BagTopic& t : topics_) {
+    if (!name.empty() && t.name == name) return t;
+    if (name.empty() && t.type == type) {
+      found = &t;
+      ++of_type;
+    }
+  }
+  if (name.empty() && of_type == 1) return *found;
+  const std::string wanted = name.empty() ? "no single topic of type " + type : "no topic " + name;
+  throw_input_error(path_, -1, wanted + "; the bag holds: " + list_topics(topics_));
+}
+
+void Ros2Db3::start(const BagTopic& topic) {
+  if (db_->messages != nullptr) sqlite3_finalize(db_->messages);
+  db_->messages = prepare(db_->db, path_,
+                          "SELECT id, timestamp, data FROM messages WHERE topic_id = ? "
+                          "ORDER BY timestamp, id");
+  sqlite3_bind_int64(db_->messages, 1, topic.id);
+}
+
+bool Ros2Db3::next(BagMessage& m) {
+  if (db_->messages == nullptr) return false;
+  const int rc = sqlite3_step(db_->messages);
+  if (rc == SQLITE_DONE) return false;
+  if (rc != SQLITE_ROW) sql_fail(db_->db, path_, "reading messages");
+  m.id = sqlite3_column_int64(db_->messages, 0);
+  m.stamp_ns = sqlite3_column_int64(db_->messages, 1);
+  const auto* blob = static_cast<const std::uint8_t*>(sqlite3_column_blob(db_->messages, 2));
+  const int n = sqlite3_column_bytes(db_->messages, 2);
+  m.data.assign(blob, blob + n);
+  return true;
+}
+
+}  // namespace lidar_slam
