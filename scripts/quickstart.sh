@@ -9,7 +9,7 @@ cd "$root"
 bash scripts/install_deps.sh
 bash scripts/build.sh build
 bin=build/lidar_slam
-$bin simulate --scenario data_samples/scenarios/demo.yaml --out out/demo
+$bin simulate --scenario data_samples/scenarios/demo.yaml --out out/demo --force
 $bin compare --config out/demo/config.yaml --input out/demo --gt-poses out/demo/poses.tum \
   --methods lego,refined,gpf --out out/compare_demo --force
 echo

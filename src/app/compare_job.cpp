@@ -59,12 +59,12 @@ void write_compare_json(const fs::path& dir, const CompareRequest& request,
   write_text_atomically((dir / "compare.json").string(), j.dump(2) + "\n");
 }
 
-std::string interrupted_summary(const CompareRequest& request, const CompareOutcome& out) {
+std::string interrupted_summary(const std::string& partial_dir, const CompareOutcome& out) {
   std::string done;
   for (const MethodRun& m : out.runs) done += (done.empty() ? "" : ", ") + m.method;
   return "compare INTERRUPTED during " + out.interrupted_method +
-         " (finished: " + (done.empty() ? "none" : done) + "); no table written, " +
-         request.out_dir + "/compare.json says \"complete\": false\n";
+         " (finished: " + (done.empty() ? "none" : done) + "); no table written, " + partial_dir +
+         "/compare.json says \"complete\": false\n";
 }
 
 }  // namespace
@@ -89,18 +89,17 @@ CompareOutcome run_compare(const Config& config, const CompareRequest& request) 
   CompareOutcome out;
   out.sequence = request.sequence.empty() ? sequence_name(request.input) : request.sequence;
   if (baseline) check_drift({}, std::nullopt, &*baseline, out.sequence);  // throws if unknown
-  const fs::path dir(request.out_dir);
   // Held over all runs: a Ctrl-C during one run also stops the runs after it.
   StopOnSignal stop;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw_input_error(request.out_dir, -1, "cannot create the folder: " + ec.message());
+  // The whole folder, runs included, is written beside --out and swapped in when finished.
+  StagedFolder staged(request.out_dir, request.force, "compare.json", UnfinishedFolder::kKeepIfNew);
+  const fs::path dir(staged.dir());
   write_compare_json(dir, request, out, false);
   std::ostringstream summary;
   for (const std::string& method : request.methods) {
     RunRequest run;
     run.input = request.input;
-    run.out_dir = (fs::path(request.out_dir) / method).string();
+    run.out_dir = (dir / method).string();
     run.ground_method = method;
     run.times_file = request.times_file;
     run.first_frame = request.first_frame;
@@ -122,7 +121,7 @@ CompareOutcome run_compare(const Config& config, const CompareRequest& request) 
   }
   if (!out.interrupted_method.empty()) {
     write_compare_json(dir, request, out, false);
-    out.summary = interrupted_summary(request, out);
+    out.summary = interrupted_summary(staged.keep_partial(), out);
     return out;
   }
 
@@ -178,6 +177,7 @@ CompareOutcome run_compare(const Config& config, const CompareRequest& request) 
   // report.md is the folder's entry point: written last, so it exists only when all else does.
   write_text_file((dir / "report.md").string(),
                   compare_report_markdown(named, out.rows, out.gate, ctx));
+  staged.commit();
 
   summary << drift_table_markdown(out.rows, true) << "\n";
   for (const MethodRun& m : out.runs) summary << summarize(m.method, m.result);

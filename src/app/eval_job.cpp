@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "lidar_slam/common/atomic_file.h"
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/eval/result_json.h"
 #include "lidar_slam/io/gps_log.h"
@@ -223,10 +224,13 @@ EvalOutcome run_eval(const Config& config, const EvalRequest& request) {
   summary << summarize(request.method, out.result) << summarize_gate(out.gate);
 
   if (!request.out_dir.empty()) {
+    // Written beside --out and swapped in when whole (common/atomic_file.h).
+    StagedFolder staged(request.out_dir, request.force, "result.json", UnfinishedFolder::kDiscard);
+    const std::string& dir = staged.dir();
     const NamedResult named{request.method, &out.result};
     const std::string title = "eval: " + fs::path(request.trajectory).filename().string();
-    write_result_files(request.out_dir, named, out.gate, title);
-    write_text_file((fs::path(request.out_dir) / "config.yaml").string(), dump_config(config));
+    write_result_files(dir, named, out.gate, title);
+    write_text_file((fs::path(dir) / "config.yaml").string(), dump_config(config));
     ReportContext ctx;
     ctx.title = title;
     ctx.command_line = request.command_line;
@@ -243,8 +247,9 @@ EvalOutcome run_eval(const Config& config, const EvalRequest& request) {
                  {"errors.csv", "position error of every matched frame over distance"},
                  {"trajectories.svg", "top view of the reference and the trajectory"},
                  {"error_over_distance.svg", "position error over distance"}};
-    write_text_file((fs::path(request.out_dir) / "report.md").string(),
+    write_text_file((fs::path(dir) / "report.md").string(),
                     eval_report_markdown(named, out.gate, ctx));
+    staged.commit();
     summary << "wrote " << request.out_dir << "/{result.json, errors.csv, report.md, "
             << "trajectories.svg, error_over_distance.svg, config.yaml}\n";
   }

@@ -90,10 +90,9 @@ GroundSummary run_ground_job(const Config& config, const GroundRequest& request)
   for (const std::string& method : request.methods) {
     extractors.push_back(make_ground_extractor(method, config.ground, config.sensor));
   }
-  const fs::path out_dir(request.out_dir);
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec) throw_input_error(request.out_dir, -1, "cannot create the folder: " + ec.message());
+  // Written beside --out and swapped in when whole (common/atomic_file.h).
+  StagedFolder staged(request.out_dir, request.force, "table.json", UnfinishedFolder::kDiscard);
+  const fs::path out_dir(staged.dir());
   write_file(out_dir / "config.yaml", dump_config(config));
 
   for (std::size_t i = first; i < end; ++i) {
@@ -135,6 +134,7 @@ GroundSummary run_ground_job(const Config& config, const GroundRequest& request)
   write_file(out_dir / "frames.csv", ground_frames_csv(summary.frames));
   // table.md is what a reader opens first: written last, it exists only when all else does.
   write_file(out_dir / "table.md", ground_table_markdown(summary.methods));
+  staged.commit();
   for (const char* name : {"table.md", "table.csv", "table.json", "frames.csv"}) {
     summary.files.push_back(name);
   }

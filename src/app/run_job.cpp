@@ -58,21 +58,6 @@ void write_text(const fs::path& path, const std::string& text) {
   write_text_atomically(path.string(), text);
 }
 
-void prepare_out_dir(const fs::path& dir, bool force) {
-  std::error_code ec;
-  if (fs::exists(dir, ec)) {
-    if (!fs::is_directory(dir, ec)) {
-      throw_usage_error("--out " + dir.string() + " exists and is not a folder");
-    }
-    if (!fs::is_empty(dir, ec) && !force) {
-      throw_usage_error("--out " + dir.string() +
-                        " is not empty (another run?); use --force to write into it");
-    }
-  }
-  fs::create_directories(dir, ec);
-  if (ec) throw Error(ErrorKind::kInput, "cannot create " + dir.string() + ": " + ec.message());
-}
-
 double path_length(const Trajectory& t) {
   double length = 0.0;
   for (std::size_t i = 1; i < t.size(); ++i) {
@@ -108,22 +93,6 @@ struct RunState {
   std::size_t skipped = 0;
   std::size_t mapped = 0;
 };
-
-/// The files a run writes; a --force run removes them first, so none from an earlier run can be
-/// taken for this run's.
-const char* const kRunFiles[] = {"trajectory.tum", "trajectory.kitti", "times.txt",
-                                 "config.yaml",    "map.pcd",          "run.json"};
-
-void remove_earlier_outputs(const fs::path& dir) {
-  for (const char* name : kRunFiles) {
-    std::error_code ec;
-    fs::remove(dir / name, ec);
-    if (ec) {
-      throw Error(ErrorKind::kInput,
-                  "cannot remove " + (dir / name).string() + ": " + ec.message());
-    }
-  }
-}
 
 nlohmann::json run_json(const RunRequest& request, const FrameSource& source, const RunState& state,
                         const SlamPipeline& pipeline, const RunSummary& summary, std::size_t first,
@@ -207,9 +176,10 @@ RunSummary run_slam(const Config& base_config, const RunRequest& request) {
     throw_usage_error("--frames selects no frame (the sequence has " +
                       std::to_string(source.size()) + ")");
   }
-  const fs::path dir(request.out_dir);
-  prepare_out_dir(dir, request.force);
-  remove_earlier_outputs(dir);
+  // Written beside --out and swapped in when finished: an earlier result stays whole until
+  // then, and a stopped or failed run over it leaves it as it was.
+  StagedFolder staged(request.out_dir, request.force, "run.json", UnfinishedFolder::kKeepIfNew);
+  const fs::path dir(staged.dir());
 
   const FrontEnd front_end(config);
   SlamPipeline pipeline(config);
@@ -262,6 +232,11 @@ RunSummary run_slam(const Config& base_config, const RunRequest& request) {
   summary.skipped_frames = state.skipped;
   summary.complete = summary.frames == end - first;
   write_outputs(dir, config, request, source, state, pipeline, summary, first, end);
+  if (summary.complete) {
+    staged.commit();
+  } else {
+    summary.out_dir = staged.keep_partial();
+  }
   summary.trajectory = std::move(state.trajectory);
   return summary;
 }

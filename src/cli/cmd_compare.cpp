@@ -98,7 +98,7 @@ Action add_compare_command(CLI::App& app) {
   sub->add_option("--baseline", r.baseline, "gate: baseline YAML of expected drift %")
       ->check(CLI::ExistingFile);
   sub->add_option("--sequence", r.sequence, "baseline section (default: the input's folder name)");
-  sub->add_flag("--force", r.force, "write into existing run folders");
+  sub->add_flag("--force", r.force, "replace an earlier compare's results folder");
   sub->add_flag("--quiet", r.quiet, "no progress bars");
   return [a, sub] {
     CompareRequest& req = a->request;

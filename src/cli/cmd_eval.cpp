@@ -73,6 +73,7 @@ Action add_eval_command(CLI::App& app) {
   sub->add_option("--method", r.method, "name of the trajectory in tables and the baseline");
   sub->add_option("--sequence", r.sequence, "baseline section (when it holds several)");
   sub->add_option("--out", r.out_dir, "results folder");
+  sub->add_flag("--force", r.force, "replace an earlier eval's results folder");
   return [a, sub] {
     EvalRequest& req = a->request;
     if (req.reference.gps.empty() && req.reference.gt_poses.empty()) {

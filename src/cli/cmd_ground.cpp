@@ -62,6 +62,7 @@ Action add_ground_command(CLI::App& app) {
       sub->add_option("--frame", a->frame, "frame drawn as PLY and PNG (default: first scored)");
   sub->add_option("--frames", a->frames, "frames A:B to score (B exclusive)");
   sub->add_option("--out", a->request.out_dir, "results folder")->required();
+  sub->add_flag("--force", a->request.force, "replace an earlier ground job's results folder");
   sub->add_flag("--quiet", a->quiet, "no progress bar");
   return [a] {
     GroundRequest& request = a->request;

@@ -54,7 +54,7 @@ Action add_run_command(CLI::App& app) {
   sub->add_option("--out", args->request.out_dir, "results folder (created)")->default_val("run");
   sub->add_option("--frames", args->frames, "frame range A:B (B exclusive)");
   sub->add_option("--times", args->request.times_file, "explicit frame times file");
-  sub->add_flag("--force", args->request.force, "write into an existing, non-empty folder");
+  sub->add_flag("--force", args->request.force, "replace an earlier run's results folder");
   sub->add_flag("--save-map", args->request.save_map, "also write map.pcd (voxel filtered)");
   sub->add_flag("--quiet", args->request.quiet, "no progress bar");
   return [args, &app] {

@@ -15,12 +15,13 @@ Action add_simulate_command(CLI::App& app) {
     std::string scenario, out, format = "bin";
     int frames = 0;
     int seed = -1;
+    bool force = false;
   };
   auto args = std::make_shared<Args>();
   sub->add_option("--scenario", args->scenario, "scenario YAML (data_samples/scenarios/)")
       ->required();
-  sub->add_option("--out", args->out, "output folder (replaced if it is a previous output)")
-      ->required();
+  sub->add_option("--out", args->out, "output folder (created)")->required();
+  sub->add_flag("--force", args->force, "replace an earlier simulator output in --out");
   sub->add_option("--frames", args->frames, "cut the sequence to N frames (0 = scenario's)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--format", args->format, "frame files: bin (KITTI) or pcd")
@@ -35,6 +36,7 @@ Action add_simulate_command(CLI::App& app) {
     options.frames = args->frames;
     options.format = args->format;
     options.seed = args->seed;
+    options.force = args->force;
     const sim::SimulateSummary s = sim::simulate_sequence(scenario, options);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "lidar_slam/common/atomic_file.h"
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/io/gps_writer.h"
 #include "lidar_slam/io/labels.h"
@@ -28,18 +29,6 @@ std::string frame_name(int k, const char* extension) {
   return name;
 }
 
-/// An existing output folder is replaced only when it is empty or a previous simulator
-/// output, never some other folder the user pointed at by mistake.
-void check_replaceable(const fs::path& out) {
-  if (!fs::exists(out)) return;
-  if (!fs::is_directory(out)) throw_input_error(out.string(), -1, "exists and is not a folder");
-  if (!fs::is_empty(out) && !fs::exists(out / "scenario.yaml")) {
-    throw_input_error(out.string(), -1,
-                      "exists and is not a simulator output (no scenario.yaml); refusing to "
-                      "replace it");
-  }
-}
-
 }  // namespace
 
 SimulateSummary simulate_sequence(const Scenario& input, const SimulateOptions& options) {
@@ -53,25 +42,14 @@ SimulateSummary simulate_sequence(const Scenario& input, const SimulateOptions& 
   const int frames = sim.frame_count(options.frames);
   const auto seed = static_cast<std::uint64_t>(scenario.seed);
 
-  const fs::path out = fs::path(options.out_dir).lexically_normal();
-  check_replaceable(out);
-  const fs::path partial = out.string() + ".partial";
+  // Written beside --out and swapped in when whole: a failure anywhere below (a full disk,
+  // say) leaves the previous output, if any, as it was, and no partial folder.
+  StagedFolder staged(options.out_dir, options.force, "scenario.yaml", UnfinishedFolder::kDiscard);
+  const fs::path partial(staged.dir());
   std::error_code ec;
-  fs::remove_all(partial, ec);
   fs::create_directories(partial / "frames", ec);
   if (!ec) fs::create_directories(partial / "labels", ec);
   if (ec) throw_input_error(partial.string(), -1, "cannot create folder: " + ec.message());
-
-  // A failure anywhere below (a full disk, say) leaves nothing behind: the partial folder
-  // goes, and the previous output, if any, stays as it was.
-  struct RemoveOnFailure {
-    fs::path dir;
-    bool keep = false;
-    ~RemoveOnFailure() {
-      std::error_code ignored;
-      if (!keep) fs::remove_all(dir, ignored);
-    }
-  } cleanup{partial};
 
   SimulateSummary summary;
   summary.frames = frames;
@@ -102,10 +80,7 @@ SimulateSummary simulate_sequence(const Scenario& input, const SimulateOptions& 
   // scenario.yaml last: its presence marks a finished sequence.
   write_text(partial / "scenario.yaml", dump_scenario(scenario));
 
-  fs::remove_all(out, ec);
-  fs::rename(partial, out, ec);
-  if (ec) throw_input_error(out.string(), -1, "cannot rename the finished output: " + ec.message());
-  cleanup.keep = true;
+  staged.commit();
 
   summary.duration = sim.frame_time(frames - 1);
   summary.path_length = sim.path().distance_at(summary.duration);

@@ -23,6 +23,7 @@ fs::path simulate(const std::string& scenario, int frames) {
   // One folder per test process: CTest runs tests in parallel.
   const fs::path out =
       fs::temp_directory_path() / ("ground_job_" + scenario + "_" + std::to_string(::getpid()));
+  fs::remove_all(out);  // simulate refuses a non-empty folder (an earlier test's, same scenario)
   const std::string cmd = std::string(LIDAR_SLAM_BINARY) + " simulate --scenario " +
                           LIDAR_SLAM_SOURCE_DIR + "/data_samples/scenarios/" + scenario +
                           ".yaml --frames " + std::to_string(frames) + " --out " + out.string() +
@@ -44,6 +45,7 @@ GroundSummary score(const fs::path& sequence) {
   request.input = sequence.string();
   request.out_dir = (sequence / "ground").string();
   request.view_frame = 5;
+  request.force = true;  // scored twice for the byte-identity check below
   return run_ground_job(config, request);
 }
 

@@ -65,9 +65,16 @@ TEST(RunCli, RefusesANonEmptyFolderUnlessForced) {
   std::ofstream(out / "keep.txt") << "another run\n";
   EXPECT_EQ(run("--frames 0:3 --out " + out.string()), 2);
   EXPECT_FALSE(fs::exists(out / "run.json"));
-  EXPECT_EQ(run("--frames 0:3 --force --out " + out.string()), 0);
-  EXPECT_EQ(lines(out / "trajectory.kitti"), 3U);
+  // Not an earlier run (no run.json): --force does not delete it either.
+  EXPECT_EQ(run("--frames 0:3 --force --out " + out.string()), 2);
   EXPECT_TRUE(fs::exists(out / "keep.txt"));
+  // An earlier run is replaced as a whole with --force, and only with it.
+  const fs::path earlier = scratch("earlier");
+  ASSERT_EQ(run("--frames 0:5 --out " + earlier.string()), 0);
+  EXPECT_EQ(run("--frames 0:3 --out " + earlier.string()), 2);
+  EXPECT_EQ(lines(earlier / "trajectory.kitti"), 5U);
+  EXPECT_EQ(run("--frames 0:3 --force --out " + earlier.string()), 0);
+  EXPECT_EQ(lines(earlier / "trajectory.kitti"), 3U);
 }
 
 TEST(RunCli, BadArgumentsAreUsageErrors) {
@@ -97,11 +104,12 @@ TEST(RunCli, SigintStopsAfterTheCurrentFrameAndMarksTheRunIncomplete) {
     _exit(127);
   }
   // Interrupt once the run is under way: its run.json (marked incomplete) is written just
-  // before the frame loop, and the whole drive takes about three seconds even on a fast
-  // machine, so a third of a second later it is some frames in. (A fixed wait of three
-  // seconds from the start let a fast run finish first.)
+  // before the frame loop, into the staging folder OUT.new-PID, and the whole drive takes
+  // about three seconds even on a fast machine, so a third of a second later it is some
+  // frames in. (A fixed wait of three seconds from the start let a fast run finish first.)
+  const fs::path staging = out.string() + ".new-" + std::to_string(child);
   const auto start = std::chrono::steady_clock::now();
-  while (!fs::exists(out / "run.json") &&
+  while (!fs::exists(staging / "run.json") &&
          std::chrono::steady_clock::now() - start < std::chrono::seconds(60)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }

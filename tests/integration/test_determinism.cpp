@@ -1,7 +1,8 @@
 // `lidar_slam run` and `lidar_slam compare` twice on the same input and config give the same
-// bytes in every output file, with one or two OpenMP/Eigen threads allowed. Only measured
-// speed (run.json's timing fields, the Hz column of the tables) and the command line, which
-// names the output folder, may differ; binary and trajectory files are compared byte for byte.
+// bytes in every output file. lidar_slam starts no threads of its own and runs Ceres with one,
+// so the claim is "the same run twice", nothing about thread counts. Only measured speed
+// (run.json's timing fields, the Hz column of the tables) and the command line, which names the
+// output folder, may differ; binary and trajectory files are compared byte for byte.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -23,7 +24,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::bytes;
-using testing::ChildOptions;
 using testing::CliProcess;
 using testing::files_under;
 using testing::without_timing;
@@ -92,10 +92,8 @@ std::size_t expect_same_outputs(const fs::path& a, const fs::path& b) {
   return compared;
 }
 
-int run_cli(const std::vector<std::string>& args, const std::string& threads) {
-  ChildOptions options;
-  options.env = {"OMP_NUM_THREADS=" + threads};
-  CliProcess child(args, options);
+int run_cli(const std::vector<std::string>& args) {
+  CliProcess child(args);
   const int code = child.wait(600);
   EXPECT_EQ(code, 0) << child.stderr_text();
   return code;
@@ -106,8 +104,7 @@ TEST(Determinism, RunTwiceGivesIdenticalOutputs) {
   const fs::path input = hostile::street_sequence(dir / "input");
   for (const char* n : {"1", "2"}) {
     run_cli({"run", "--config", kConfig, "--input", input.string(), "--out",
-             (dir / (std::string("out") + n)).string(), "--quiet", "--save-map"},
-            n);
+             (dir / (std::string("out") + n)).string(), "--quiet", "--save-map"});
   }
   const std::size_t compared = expect_same_outputs(dir / "out1", dir / "out2");
   // trajectory.tum, trajectory.kitti, times.txt, config.yaml, run.json, map.pcd
@@ -121,8 +118,7 @@ TEST(Determinism, CompareTwiceGivesIdenticalOutputs) {
   for (const char* n : {"1", "2"}) {
     run_cli({"compare", "--config", kConfig, "--input", input.string(), "--gt-poses",
              (input / "poses.tum").string(), "--out", (dir / (std::string("out") + n)).string(),
-             "--quiet"},
-            n);
+             "--quiet"});
   }
   const std::size_t compared = expect_same_outputs(dir / "out1", dir / "out2");
   EXPECT_GE(compared, 3U * 5U);  // at least the five run files of each of the three methods

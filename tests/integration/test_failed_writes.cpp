@@ -166,46 +166,121 @@ TEST(FullDisk, GroundLeavesOnlyWholeFilesAndNoTable) {
                                  "table.md");
 }
 
-// --force into a finished folder, then the disk fills: the earlier run's files must not pass
-// for this run's results.
-TEST(FullDisk, ForcedRerunThatFailsLeavesNoEarlierResultLookingCurrent) {
+/// Folders beside `out` whose name starts with out's: the staging (OUT.new-PID) and set-aside
+/// (OUT.old-PID) folders of StagedFolder, which must not outlive a command.
+std::vector<std::string> siblings_left(const fs::path& out) {
+  std::vector<std::string> left;
+  const std::string prefix = out.filename().string() + ".";
+  for (const auto& e : fs::directory_iterator(out.parent_path())) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(prefix, 0) == 0) left.push_back(name);
+  }
+  return left;
+}
+
+// --force into a finished folder, then the disk fills: the earlier result stays as it was,
+// byte for byte, and neither the failed rerun's files nor its staging folder are left.
+TEST(FullDisk, ForcedRerunThatFailsKeepsTheEarlierResultWhole) {
   const fs::path dir = scratch("force");
   const fs::path out = dir / "out";
   const std::vector<std::string> args = {
       "run", "--config", kConfig, "--input", street_in(dir).string(), "--quiet", "--force"};
   ASSERT_EQ(run_cli(args, out, 0).code, 0);
   ASSERT_TRUE(is_complete_run_json(out / "run.json"));
+  const auto before = files_under(out);
+  std::map<std::string, std::string> before_bytes;
+  for (const auto& [name, path] : before) before_bytes[name] = bytes(path);
   const auto trajectory_size = fs::file_size(out / "trajectory.tum");
 
   const Outcome failed = run_cli(args, out, static_cast<rlim_t>(trajectory_size - 1));
   EXPECT_EQ(failed.code, exit_code::kBadInput) << failed.err;
-  EXPECT_FALSE(is_complete_run_json(out / "run.json"));
-  EXPECT_TRUE(fs::exists(out / "run.json")) << "the folder is not marked incomplete";
-  EXPECT_FALSE(fs::exists(out / "trajectory.tum")) << "the earlier run's trajectory is left";
-  for (const auto& [name, path] : files_under(out)) {
-    EXPECT_NE(fs::path(name).extension(), ".part") << name << " left behind";
+  const auto after = files_under(out);
+  EXPECT_EQ(after.size(), before.size());
+  for (const auto& [name, path] : after) {
+    EXPECT_TRUE(before_bytes.count(name) && before_bytes[name] == bytes(path))
+        << name << " changed by the failed rerun";
   }
+  EXPECT_TRUE(siblings_left(out).empty()) << siblings_left(out).front() << " left behind";
 }
 
-// `simulate` writes into OUT.partial and renames it at the end; a failed write must leave
-// neither folder, and an earlier finished sequence in OUT must survive untouched.
+// Without --force every command refuses a non-empty results folder (exit 2, naming it) and
+// leaves it untouched; with --force it replaces only an earlier result of the same command
+// (a folder holding that command's marker file), never some other folder.
+void expect_refused(const std::vector<std::string>& args, const fs::path& out) {
+  const Outcome refused = run_cli(args, out, 0);
+  EXPECT_EQ(refused.code, exit_code::kBadInput) << refused.err;
+  EXPECT_NE(refused.err.find(out.string()), std::string::npos) << refused.err;
+  EXPECT_EQ(bytes(out / "precious.txt"), "keep me\n");
+  EXPECT_TRUE(siblings_left(out).empty()) << siblings_left(out).front() << " left behind";
+}
+
+void expect_replaced_only_with_force(const std::string& name, std::vector<std::string> args,
+                                     const std::string& marker) {
+  SCOPED_TRACE(name);
+  const fs::path dir = scratch("force_" + name);
+  const fs::path out = dir / "out";
+  const fs::path input = street_in(dir);
+  for (std::string& a : args) {
+    if (a == "INPUT") a = input.string();
+    if (a == "POSES") a = (input / "poses.tum").string();
+  }
+  fs::create_directories(out);
+  std::ofstream(out / "precious.txt") << "keep me\n";
+  expect_refused(args, out);
+  std::vector<std::string> forced = args;
+  forced.push_back("--force");
+  expect_refused(forced, out);  // not an earlier result: no marker file
+  std::ofstream(out / marker) << "{}";
+  const Outcome replaced = run_cli(forced, out, 0);
+  ASSERT_EQ(replaced.code, 0) << replaced.err;
+  EXPECT_FALSE(fs::exists(out / "precious.txt")) << "the earlier folder was not replaced";
+  EXPECT_NE(bytes(out / marker), "{}") << marker << " is the earlier one";
+  EXPECT_TRUE(siblings_left(out).empty()) << siblings_left(out).front() << " left behind";
+}
+
+TEST(ForceRule, EveryCommandRefusesANonEmptyFolderAndReplacesOnlyItsOwnResult) {
+  const std::string scenario =
+      std::string(LIDAR_SLAM_SOURCE_DIR) + "/data_samples/scenarios/demo.yaml";
+  expect_replaced_only_with_force(
+      "run", {"run", "--config", kConfig, "--input", "INPUT", "--quiet", "--frames", "0:3"},
+      "run.json");
+  expect_replaced_only_with_force("compare",
+                                  {"compare", "--config", kConfig, "--input", "INPUT", "--gt-poses",
+                                   "POSES", "--methods", "lego", "--quiet", "--frames", "0:5"},
+                                  "compare.json");
+  expect_replaced_only_with_force(
+      "eval", {"eval", "--config", kConfig, "--trajectory", "POSES", "--gt-poses", "POSES"},
+      "result.json");
+  expect_replaced_only_with_force("ground",
+                                  {"ground", "--config", kConfig, "--input", "INPUT", "--methods",
+                                   "lego", "--frames", "0:2", "--quiet"},
+                                  "table.json");
+  expect_replaced_only_with_force("simulate", {"simulate", "--scenario", scenario, "--frames", "2"},
+                                  "scenario.yaml");
+}
+
+// `simulate` writes beside OUT and swaps the folder in at the end; a failed write must leave
+// no staging folder, and an earlier finished sequence in OUT must survive untouched.
 TEST(FullDisk, SimulateLeavesNoPartialFolderAndKeepsTheEarlierSequence) {
   const fs::path dir = scratch("simulate");
   const fs::path out = dir / "seq";
-  const fs::path partial = out.string() + ".partial";
   const std::vector<std::string> args = {
-      "simulate", "--scenario",
-      std::string(LIDAR_SLAM_SOURCE_DIR) + "/data_samples/scenarios/demo.yaml", "--frames", "2"};
+      "simulate",
+      "--scenario",
+      std::string(LIDAR_SLAM_SOURCE_DIR) + "/data_samples/scenarios/demo.yaml",
+      "--frames",
+      "2",
+      "--force"};
   const Outcome fresh = run_cli(args, out, 100000);  // a frame file is about 300 kB
   EXPECT_EQ(fresh.code, exit_code::kBadInput) << fresh.err;
   EXPECT_FALSE(fs::exists(out));
-  EXPECT_FALSE(fs::exists(partial)) << "the partial folder is left behind";
+  EXPECT_TRUE(siblings_left(out).empty()) << siblings_left(out).front() << " left behind";
 
   ASSERT_EQ(run_cli(args, out, 0).code, 0);
   const std::string poses = bytes(out / "poses.tum");
   const Outcome failed = run_cli(args, out, 100000);
   EXPECT_EQ(failed.code, exit_code::kBadInput) << failed.err;
-  EXPECT_FALSE(fs::exists(partial)) << "the partial folder is left behind";
+  EXPECT_TRUE(siblings_left(out).empty()) << siblings_left(out).front() << " left behind";
   EXPECT_EQ(bytes(out / "poses.tum"), poses) << "the earlier sequence was damaged";
   EXPECT_TRUE(fs::exists(out / "scenario.yaml"));
 }

@@ -1,6 +1,7 @@
 // Scenes that break naive SLAM: missing, tiny, degenerate or repeated sweeps and a gap in
-// time. None may crash or put a NaN into the trajectory; every frame keeps a pose. Each scene
-// runs through run_slam exactly as `lidar_slam run` does, on .bin folders made by
+// time. None may crash or put a NaN into the trajectory; every frame keeps a pose, within
+// bounds from the ground truth (tracked scenes), or held and reported as skipped (blind ones). Each
+// scene runs through run_slam exactly as `lidar_slam run` does, on .bin folders made by
 // hostile_scene.h.
 #include <gtest/gtest.h>
 
@@ -8,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "hostile_scene.h"
 #include "lidar_slam/app/run_job.h"
@@ -65,7 +67,41 @@ void expect_sane(const RunSummary& s, std::size_t frames, const std::string& nam
   EXPECT_EQ(lines, frames) << name;
 }
 
-double end_x(const RunSummary& s) { return s.trajectory.back().pose.translation().x(); }
+/// Where drive() put sweep i: (step * i, 0, 0), level and facing +x.
+std::vector<double> driven_x(int frames) {
+  std::vector<double> x;
+  for (int i = 0; i < frames; ++i) x.push_back(kStep * i);
+  return x;
+}
+
+// Bounds from the ground truth: on the undamaged street every frame's position is within
+// 0.044 m of the truth and its rotation within 0.001 degrees (measured), so a damaged scene
+// that is still tracked must stay within 0.1 m and 0.3 degrees of it at every frame.
+constexpr double kMaxPositionError = 0.1;  // metres
+constexpr double kMaxAngleError = 0.005;   // radians
+
+void expect_tracked(const RunSummary& s, const std::vector<double>& truth_x,
+                    const std::string& name) {
+  ASSERT_EQ(s.trajectory.size(), truth_x.size()) << name;
+  for (std::size_t i = 0; i < truth_x.size(); ++i) {
+    const Eigen::Isometry3d& pose = s.trajectory[i].pose;
+    const double error = (pose.translation() - Eigen::Vector3d(truth_x[i], 0.0, 0.0)).norm();
+    EXPECT_LE(error, kMaxPositionError) << name << ": frame " << i;
+    EXPECT_LE(Eigen::AngleAxisd(pose.linear()).angle(), kMaxAngleError) << name << ": frame " << i;
+  }
+}
+
+// A scene without the features to match: every frame after the first must be reported as
+// skipped, and each holds the last matched pose (the origin) instead of inventing motion, so
+// the error is exactly the distance driven blind, never more.
+void expect_held_while_blind(const RunSummary& s, const std::string& name) {
+  EXPECT_EQ(s.skipped_frames, static_cast<std::size_t>(kFrames - 1)) << name;
+  for (std::size_t i = 0; i < s.trajectory.size(); ++i) {
+    const Eigen::Isometry3d& pose = s.trajectory[i].pose;
+    EXPECT_LE(pose.translation().norm(), 0.05) << name << ": frame " << i;
+    EXPECT_LE(Eigen::AngleAxisd(pose.linear()).angle(), kMaxAngleError) << name << ": frame " << i;
+  }
+}
 
 // The control: without damage the generator's street is tracked (so the scenes below test
 // the pipeline's handling of damage, not a scene it could never follow).
@@ -73,7 +109,7 @@ TEST(HostileScenes, UndamagedStreetIsTracked) {
   Sequence seq = hostile::drive(hostile::street(), kFrames, kStep);
   const RunSummary s = run(seq, "street");
   expect_sane(s, kFrames, "street");
-  EXPECT_NEAR(end_x(s), kStep * (kFrames - 1), 0.5);
+  expect_tracked(s, driven_x(kFrames), "street");
 }
 
 TEST(HostileScenes, EmptyScanInTheMiddle) {
@@ -82,6 +118,7 @@ TEST(HostileScenes, EmptyScanInTheMiddle) {
   const RunSummary s = run(seq, "empty_scan");
   expect_sane(s, kFrames, "empty_scan");
   EXPECT_GE(s.skipped_frames, 1U);
+  expect_tracked(s, driven_x(kFrames), "empty_scan");
 }
 
 TEST(HostileScenes, ScanWithAHandfulOfPoints) {
@@ -91,6 +128,7 @@ TEST(HostileScenes, ScanWithAHandfulOfPoints) {
   const RunSummary s = run(seq, "handful");
   expect_sane(s, kFrames, "handful");
   EXPECT_GE(s.skipped_frames, 1U);
+  expect_tracked(s, driven_x(kFrames), "handful");
 }
 
 TEST(HostileScenes, AllGroundOpenField) {
@@ -100,6 +138,7 @@ TEST(HostileScenes, AllGroundOpenField) {
     const std::string name = std::string("open_field_") + method;
     const RunSummary s = run(seq, name, method);
     expect_sane(s, kFrames, name);
+    expect_held_while_blind(s, name);
   }
 }
 
@@ -110,10 +149,19 @@ TEST(HostileScenes, FeaturelessCorridorDegenerateAlongItsAxis) {
   Sequence seq = hostile::drive(corridor, kFrames, kStep);
   const RunSummary s = run(seq, "corridor");
   expect_sane(s, kFrames, "corridor");
-  // Across the corridor and in height the walls and floor pin the pose down.
-  for (const StampedPose& p : s.trajectory) {
-    EXPECT_NEAR(p.pose.translation().y(), 0.0, 0.2);
-    EXPECT_NEAR(p.pose.translation().z(), 0.0, 0.2);
+  // Every matched frame reports its weak direction. (The undamaged street reports as many
+  // degenerate frames, so the count alone does not single out the corridor's axis.)
+  EXPECT_EQ(s.degenerate_frames, static_cast<std::size_t>(kFrames - 1));
+  // Across the corridor and in height the walls and floor pin the pose down; along the axis
+  // nothing is observable, and the estimate must not run ahead of the truth.
+  const std::vector<double> truth = driven_x(kFrames);
+  for (std::size_t i = 0; i < s.trajectory.size(); ++i) {
+    const Eigen::Vector3d t = s.trajectory[i].pose.translation();
+    EXPECT_NEAR(t.y(), 0.0, 0.05) << "frame " << i;
+    EXPECT_NEAR(t.z(), 0.0, 0.05) << "frame " << i;
+    EXPECT_GE(t.x(), -0.05) << "frame " << i;
+    EXPECT_LE(t.x(), truth[i] + 0.05) << "frame " << i;
+    EXPECT_LE(Eigen::AngleAxisd(s.trajectory[i].pose.linear()).angle(), kMaxAngleError);
   }
 }
 
@@ -125,6 +173,7 @@ TEST(HostileScenes, SensorSeesOnlyCeiling) {
   Sequence seq = hostile::drive(hall, kFrames, kStep);
   const RunSummary s = run(seq, "ceiling");
   expect_sane(s, kFrames, "ceiling");
+  expect_held_while_blind(s, "ceiling");
 }
 
 TEST(HostileScenes, DuplicatedFrames) {
@@ -134,7 +183,11 @@ TEST(HostileScenes, DuplicatedFrames) {
   seq.frames[8] = seq.frames[7];
   const RunSummary s = run(seq, "duplicated");
   expect_sane(s, kFrames, "duplicated");
-  EXPECT_LT((s.trajectory[6].pose.translation() - s.trajectory[5].pose.translation()).norm(), 0.3);
+  // A repeated sweep was taken where the first one was.
+  std::vector<double> truth = driven_x(kFrames);
+  truth[6] = truth[5];
+  truth[8] = truth[7];
+  expect_tracked(s, truth, "duplicated");
 }
 
 TEST(HostileScenes, FrameWithAllPointsAtMaxRange) {
@@ -149,6 +202,8 @@ TEST(HostileScenes, FrameWithAllPointsAtMaxRange) {
   }
   const RunSummary s = run(seq, "max_range");
   expect_sane(s, kFrames, "max_range");
+  EXPECT_GE(s.skipped_frames, 1U);
+  expect_tracked(s, driven_x(kFrames), "max_range");
 }
 
 TEST(HostileScenes, TimeJumpOfTenSeconds) {
@@ -159,7 +214,7 @@ TEST(HostileScenes, TimeJumpOfTenSeconds) {
   EXPECT_NEAR(s.trajectory[kFrames / 2].stamp - s.trajectory[kFrames / 2 - 1].stamp, 10.1, 1e-9);
   // The sensor still moved 0.5 m between the two sweeps; a velocity model that scaled the
   // prediction by the gap would put it 50 m away.
-  EXPECT_NEAR(end_x(s), kStep * (kFrames - 1), 1.0);
+  expect_tracked(s, driven_x(kFrames), "time_jump");
 }
 
 }  // namespace

@@ -64,9 +64,15 @@ TEST_F(CliSimulate, DemoWritesTheSequenceLayout) {
   std::size_t lines = 0;
   for (std::string line; std::getline(times, line);) ++lines;
   EXPECT_EQ(lines, 5U);
-  // Running again replaces the previous output.
-  const CommandResult again =
-      run_simulate("--scenario " + test::scenario_path("demo") + " --out " + out + " --frames 3");
+  // Running again is refused without --force (exit 2, naming the folder), and replaces the
+  // previous output with it.
+  const std::string again_args =
+      "--scenario " + test::scenario_path("demo") + " --out " + out + " --frames 3";
+  const CommandResult refused = run_simulate(again_args);
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find(out + " is not empty"), std::string::npos) << refused.output;
+  EXPECT_TRUE(fs::exists(fs::path(out) / "frames" / "000004.bin"));
+  const CommandResult again = run_simulate(again_args + " --force");
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_FALSE(fs::exists(fs::path(out) / "frames" / "000004.bin"));
 }

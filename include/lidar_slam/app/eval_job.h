@@ -45,6 +45,7 @@ struct EvalRequest {
   std::string times;       ///< frame times for a KITTI pose file
   ReferenceRequest reference;
   std::string out_dir;                ///< results folder; empty writes nothing
+  bool force = false;                 ///< replace an earlier eval's non-empty out_dir
   std::string method = "trajectory";  ///< label in tables and the gate
   std::string sequence;               ///< baseline section
   std::string baseline;               ///< baseline file, empty for none

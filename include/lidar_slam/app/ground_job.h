@@ -17,6 +17,7 @@ struct GroundRequest {
   std::string input;       ///< sequence folder (see FrameSource)
   std::string labels_dir;  ///< per-frame .label files; empty = the sequence's own labels/ if any
   std::string out_dir;     ///< results folder (created)
+  bool force = false;      ///< replace an earlier ground job's non-empty out_dir
   std::vector<std::string> methods{"lego", "refined", "gpf"};
   std::size_t first_frame = 0;  ///< --frames A:B (B exclusive)
   std::size_t end_frame = std::numeric_limits<std::size_t>::max();

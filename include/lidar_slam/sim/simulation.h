@@ -62,6 +62,7 @@ struct SimulateOptions {
   int frames = 0;              ///< > 0 cuts the sequence; 0 = the scenario's count
   std::string format = "bin";  ///< bin | pcd
   int seed = -1;               ///< >= 0 overrides the scenario's seed
+  bool force = false;          ///< replace an earlier simulator output in a non-empty out_dir
 };
 
 struct SimulateSummary {
@@ -74,9 +75,9 @@ struct SimulateSummary {
 };
 
 /// Renders the sequence into out_dir (layout in docs/SIMULATOR.md). Everything is written
-/// into out_dir + ".partial" and renamed at the end, so a folder named out_dir is always
-/// complete. An existing out_dir is replaced only if it holds a previous simulator output
-/// (scenario.yaml); anything else is an input error.
+/// into a sibling folder and swapped in at the end (StagedFolder), so a folder named out_dir
+/// is always complete. A non-empty out_dir is replaced only with force and only if it holds
+/// a previous simulator output (scenario.yaml); anything else is a usage error.
 SimulateSummary simulate_sequence(const Scenario& scenario, const SimulateOptions& options);
 
 }  // namespace lidar_slam::sim
