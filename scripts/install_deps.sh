@@ -14,6 +14,7 @@ packages=(
   libsqlite3-dev                     # ROS 2 .db3 bags
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  snakemake                          # workflow/Snakefile: the study on many cores or Slurm
 )
 if [[ "${1:-}" == "--fuzz" ]]; then
   packages+=(clang libclang-rt-14-dev)  # libFuzzer + sanitizer runtimes

@@ -15,5 +15,8 @@ Action add_compare_command(CLI::App& app);
 Action add_ground_command(CLI::App& app);
 Action add_simulate_command(CLI::App& app);
 Action add_info_command(CLI::App& app);
+Action add_study_command(CLI::App& app);
+Action add_study_plan_command(CLI::App& app);
+Action add_study_aggregate_command(CLI::App& app);
 
 }  // namespace lidar_slam::cli

@@ -36,6 +36,9 @@ int main(int argc, char** argv) {
   add(cli::add_ground_command);
   add(cli::add_simulate_command);
   add(cli::add_info_command);
+  add(cli::add_study_command);
+  add(cli::add_study_plan_command);
+  add(cli::add_study_aggregate_command);
 
   try {
     app.parse(argc, argv);
