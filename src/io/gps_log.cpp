@@ -5,6 +5,7 @@
 
 #include "csv_text.h"
 #include "lidar_slam/common/error.h"
+#include "lidar_slam/io/rtklib_pos.h"
 #include "lidar_slam/io/velodyne_gps.h"
 #include "point_cloud_io_detail.h"
 
@@ -161,6 +162,7 @@ GpsLog read_gps_log(const std::string& path, const GpsReadOptions& options) {
   }
   const std::string ext = detail::lower_extension(path);
   if (ext == ".pcap" || ext == ".pcapng") return read_velodyne_pcap_gps(path, options);
+  if (ext == ".pos") return read_rtklib_pos(path, options);
   return starts_like_nmea(path) ? read_nmea(path, options) : read_gps_csv(path, options);
 }
 

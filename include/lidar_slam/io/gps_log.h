@@ -80,7 +80,8 @@ constexpr const char* kNotASentence = "not an NMEA sentence";
 
 /// Detects the format: a folder with data/*.txt + timestamps.txt (or a drive folder with
 /// oxts/) is OXTS; a .pcap/.pcapng file is a Velodyne capture whose position packets hold
-/// NMEA (velodyne_gps.h); a file whose lines start with '$' is NMEA; otherwise CSV with a
+/// NMEA (velodyne_gps.h); a .pos file is an RTKLIB solution (rtklib_pos.h); a file whose
+/// lines start with '$' is NMEA; otherwise CSV with a
 /// header.
 GpsLog read_gps_log(const std::string& path, const GpsReadOptions& options = {});
 

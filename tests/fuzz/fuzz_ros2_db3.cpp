@@ -1,0 +1,24 @@
+// libFuzzer target: a ROS 2 .db3 bag (sqlite3) of VelodyneScan messages: the topic listing,
+// the message stepping, the CDR reader and the packets inside.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "fuzz_input_file.h"
+#include "lidar_slam/common/error.h"
+#include "lidar_slam/io/frame_source.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string path = lidar_slam::fuzz::write_input("bag.db3", data, size);
+  try {
+    const lidar_slam::FrameSource source = lidar_slam::FrameSource::open(path);
+    for (std::size_t i = 0; i < source.size(); ++i) {
+      const lidar_slam::Scan scan = source.read(i);
+      for (const lidar_slam::Point& p : scan.points) {
+        if (!std::isfinite(p.x) || !std::isfinite(p.time)) __builtin_trap();
+      }
+    }
+  } catch (const lidar_slam::Error&) {
+  }
+  return 0;
+}

@@ -1,0 +1,32 @@
+// libFuzzer target: a Velodyne capture through libpcap, the link/IP/UDP unwrapping, the
+// packet checks, the sweep index, every sweep's decoding and the position packets' NMEA.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "fuzz_input_file.h"
+#include "lidar_slam/common/error.h"
+#include "lidar_slam/io/frame_source.h"
+#include "lidar_slam/io/gps_log.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string path = lidar_slam::fuzz::write_input("capture.pcap", data, size);
+  try {
+    const lidar_slam::FrameSource source = lidar_slam::FrameSource::open(path);
+    for (std::size_t i = 0; i < source.size(); ++i) {
+      const lidar_slam::Scan scan = source.read(i);
+      for (const lidar_slam::Point& p : scan.points) {
+        if (!std::isfinite(p.x) || !std::isfinite(p.time) || p.ring < 0) __builtin_trap();
+      }
+    }
+  } catch (const lidar_slam::Error&) {
+  }
+  try {
+    const lidar_slam::GpsLog log = lidar_slam::read_gps_log(path);
+    for (const lidar_slam::GpsFix& fix : log.fixes) {
+      if (!fix.enu.allFinite() || !std::isfinite(fix.stamp)) __builtin_trap();
+    }
+  } catch (const lidar_slam::Error&) {
+  }
+  return 0;
+}
