@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -30,6 +31,10 @@ std::string pct(double value) {
 }
 
 }  // namespace
+
+double default_tolerance_pct(double drift_pct) {
+  return std::max(kRelativeTolerance * drift_pct, kToleranceFloorPct);
+}
 
 Baseline parse_baseline(const std::string& yaml_text, const std::string& name) {
   YAML::Node root;
@@ -64,7 +69,8 @@ Baseline parse_baseline(const std::string& yaml_text, const std::string& name) {
       }
       BaselineEntry entry;
       entry.drift_pct = number(node, "drift_pct", name);
-      entry.tolerance_pct = number(node, "tolerance_pct", name);
+      entry.tolerance_pct = node["tolerance_pct"] ? number(node, "tolerance_pct", name)
+                                                  : default_tolerance_pct(entry.drift_pct);
       if (entry.drift_pct < 0.0 || entry.tolerance_pct < 0.0) {
         throw_input_error(name, line_of(node), "drift_pct and tolerance_pct must be >= 0");
       }

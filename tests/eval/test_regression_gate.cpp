@@ -66,6 +66,19 @@ TEST(RegressionGate, UnknownSequenceIsAnInputError) {
   EXPECT_THROW(check_drift({{"lego", 1.0}}, std::nullopt, &b, ""), Error);
 }
 
+// Without tolerance_pct an entry gets a tenth of its figure, and the floor where that is less.
+TEST(RegressionGate, DefaultToleranceIsATenthOfTheFigureWithAFloor) {
+  const Baseline b = parse_baseline(
+      "sequences:\n  trail:\n    lego: {drift_pct: 2.647}\n    demo: {drift_pct: 0.056}\n",
+      "b.yaml");
+  EXPECT_DOUBLE_EQ(b.sequences.at("trail").at("lego").tolerance_pct, 0.2647);
+  EXPECT_DOUBLE_EQ(b.sequences.at("trail").at("demo").tolerance_pct, kToleranceFloorPct);
+  const GateResult g = check_drift({{"lego", 2.92}}, std::nullopt, &b, "trail");
+  ASSERT_EQ(g.checks.size(), 1u);
+  EXPECT_FALSE(g.checks[0].passed) << "2.92 % is more than 10 % above 2.647 %";
+  EXPECT_TRUE(check_drift({{"lego", 2.90}}, std::nullopt, &b, "trail").passed());
+}
+
 TEST(RegressionGate, MalformedBaselineNamesTheLine) {
   try {
     parse_baseline("sequences:\n  demo:\n    lego: {drift_pct: 2.0, tolerence_pct: 1}\n", "b.yaml");

@@ -19,11 +19,22 @@ struct BaselineEntry {
 /// baseline.yaml:
 ///   sequences:
 ///     demo:
-///       lego: {drift_pct: 1.2, tolerance_pct: 0.5}
+///       lego: {drift_pct: 1.2}                      # tolerance: default_tolerance_pct
+///       gpf: {drift_pct: 1.2, tolerance_pct: 0.5}   # an explicit tolerance
 struct Baseline {
   std::string file;
   std::map<std::string, std::map<std::string, BaselineEntry>> sequences;
 };
+
+/// The run is deterministic, so a baseline's tolerance is headroom for legitimate numeric
+/// changes only (compiler, platform, float order): a tenth of the figure, so that slow drift
+/// upwards fails within a few steps, and at least a floor where a tenth is less than a change
+/// of float order alone moved a figure (demo lego 0.056 -> 0.068 %, 0.012 points, when the
+/// voxel order changed on 2026-12-14; a tenth of 0.056 is 0.006).
+constexpr double kRelativeTolerance = 0.10;  ///< of the baseline figure
+constexpr double kToleranceFloorPct = 0.02;  ///< percentage points (4.5 mm on the 22 m demo)
+/// max(kRelativeTolerance * drift_pct, kToleranceFloorPct): used where an entry names none.
+double default_tolerance_pct(double drift_pct);
 
 /// Throws an input Error with file:line on a malformed file.
 Baseline load_baseline(const std::string& path);
