@@ -20,8 +20,9 @@ BIN="$BUILD/lidar_slam"
 BASELINE="$SOURCE/tests/regression/baseline.yaml"
 WORK=${2:-"$BUILD/regression"}
 KITTI="$BUILD/data/kitti_2011_09_26_drive_0005"
-# The offroad trail is ~1150 frames; its first 200 (about 60 m) keep the gate under budget.
-OFFROAD_FRAMES=200
+# The whole offroad trail (1152 frames, 670 m): over its first 200 frames lego leads, over the
+# whole of it refined drifts 0.456 % against lego's 2.647 %, the difference the gate must see.
+OFFROAD_FRAMES=0
 
 [[ -x "$BIN" ]] || { echo "run_gate: no lidar_slam binary in $BUILD" >&2; exit 2; }
 rm -rf "$WORK" && mkdir -p "$WORK"
