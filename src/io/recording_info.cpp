@@ -1,5 +1,7 @@
 #include "lidar_slam/io/recording_info.h"
 
+#include <filesystem>
+
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/io/gps_log.h"
 #include "lidar_slam/io/velodyne_sweeps.h"
@@ -67,6 +69,12 @@ RecordingInfo inspect_recording(const std::string& path) {
                               " --gps " + quoted + " --out compare");
     }
     return info;
+  }
+  std::error_code ec;
+  if (ext != ".db3" && !std::filesystem::is_directory(path, ec)) {
+    throw_input_error(path, -1,
+                      "not a recording lidar_slam reads (.pcap, .pcapng, a ROS 2 .db3 bag or "
+                      "its folder)");
   }
   const Ros2Db3 bag(path);
   info.format = "ROS 2 bag (sqlite3)";
