@@ -1,10 +1,14 @@
 #include "lidar_slam/app/stop_signal.h"
 
+#include <atomic>
+
 namespace lidar_slam {
 namespace {
 
 volatile std::sig_atomic_t g_stop_requested = 0;
-int g_guards = 0;  // guards alive; only the outermost installs and restores the handlers
+// Guards alive; only the outermost installs and restores the handlers. Atomic: compare --jobs
+// runs its methods (each holding a guard) on threads.
+std::atomic<int> g_guards{0};
 extern "C" void request_stop(int) { g_stop_requested = 1; }
 
 }  // namespace

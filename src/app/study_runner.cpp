@@ -125,8 +125,10 @@ Phase run_simulations(const StudyPlan& plan, const StudyOptions& o, const std::s
       ++phase.reused;
       continue;
     }
+    // Cleared like a cell: simulate refuses to write over a folder it did not finish.
     std::error_code ec;
     fs::remove(s.out_dir + ".json", ec);
+    fs::remove_all(s.out_dir, ec);
     fs::create_directories(fs::path(s.out_dir).parent_path(), ec);
     jobs.push_back({{with_binary(binary, s.args)}, s.out_dir + ".log"});
     pending.emplace_back(&s, digests);

@@ -100,6 +100,8 @@ Action add_compare_command(CLI::App& app) {
   sub->add_option("--sequence", r.sequence, "baseline section (default: the input's folder name)");
   sub->add_flag("--force", r.force, "replace an earlier compare's results folder");
   sub->add_flag("--quiet", r.quiet, "no progress bars");
+  sub->add_option("--jobs", r.jobs, "methods run at once (threads; same results as 1)")
+      ->check(CLI::PositiveNumber);
   return [a, sub] {
     CompareRequest& req = a->request;
     if (req.reference.gps.empty() && req.reference.gt_poses.empty()) {

@@ -27,6 +27,8 @@ struct CompareRequest {
   std::string sequence;  ///< baseline section; default: the input folder's name
   bool force = false;
   bool quiet = false;
+  /// Methods run at once, on threads (1 = one after the other); the files are the same bytes.
+  std::size_t jobs = 1;
   std::string config_file;
   std::string command_line;
 };
