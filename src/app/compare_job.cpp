@@ -1,10 +1,13 @@
 #include "lidar_slam/app/compare_job.h"
 
+#include <atomic>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "lidar_slam/app/stop_signal.h"
 #include "lidar_slam/common/atomic_file.h"
@@ -59,6 +62,51 @@ void write_compare_json(const fs::path& dir, const CompareRequest& request,
   write_text_atomically((dir / "compare.json").string(), j.dump(2) + "\n");
 }
 
+RunRequest method_run(const CompareRequest& request, const fs::path& dir,
+                      const std::string& method) {
+  RunRequest run;
+  run.input = request.input;
+  run.out_dir = (dir / method).string();
+  run.ground_method = method;
+  run.times_file = request.times_file;
+  run.first_frame = request.first_frame;
+  run.end_frame = request.end_frame;
+  run.force = request.force;
+  run.quiet = request.quiet || request.jobs > 1;  // one progress bar per terminal line
+  run.command_line = request.command_line;
+  return run;
+}
+
+/// The methods' runs on request.jobs threads (the pipeline keeps its scratch state
+/// thread_local and touches no other shared state); results by method, so the evaluation and
+/// every file after it are the bytes of a sequential compare. A run a stop signal prevented
+/// from starting stays empty; the first error, in method order, is rethrown.
+std::vector<std::optional<RunSummary>> run_methods_in_parallel(const Config& config,
+                                                               const CompareRequest& request,
+                                                               const fs::path& dir,
+                                                               const StopOnSignal& stop) {
+  const std::size_t n = request.methods.size();
+  std::vector<std::optional<RunSummary>> out(n);
+  std::vector<std::exception_ptr> errors(n);
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < n && !stop.requested(); i = next++) {
+      try {
+        out[i] = run_slam(config, method_run(request, dir, request.methods[i]));
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < std::min(request.jobs, n); ++t) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  return out;
+}
+
 std::string interrupted_summary(const std::string& partial_dir, const CompareOutcome& out) {
   std::string done;
   for (const MethodRun& m : out.runs) done += (done.empty() ? "" : ", ") + m.method;
@@ -96,22 +144,19 @@ CompareOutcome run_compare(const Config& config, const CompareRequest& request) 
   const fs::path dir(staged.dir());
   write_compare_json(dir, request, out, false);
   std::ostringstream summary;
-  for (const std::string& method : request.methods) {
-    RunRequest run;
-    run.input = request.input;
-    run.out_dir = (dir / method).string();
-    run.ground_method = method;
-    run.times_file = request.times_file;
-    run.first_frame = request.first_frame;
-    run.end_frame = request.end_frame;
-    run.force = request.force;
-    run.quiet = request.quiet;
-    run.command_line = request.command_line;
-    const RunSummary s = run_slam(config, run);
-    if (!s.complete || stop.requested()) {
+  std::vector<std::optional<RunSummary>> summaries =
+      request.jobs > 1 ? run_methods_in_parallel(config, request, dir, stop)
+                       : std::vector<std::optional<RunSummary>>(request.methods.size());
+  for (std::size_t i = 0; i < request.methods.size(); ++i) {
+    const std::string& method = request.methods[i];
+    if (request.jobs <= 1 && !stop.requested()) {
+      summaries[i] = run_slam(config, method_run(request, dir, method));
+    }
+    if (!summaries[i] || !summaries[i]->complete || stop.requested()) {
       out.interrupted_method = method;
       break;
     }
+    const RunSummary& s = *summaries[i];
     MethodRun m;
     m.method = method;
     m.hz = s.hz;
