@@ -309,7 +309,9 @@ StudySimulation make_simulation(const StudySequence& seq, const fs::path& base,
   s.name = seq.name;
   s.scenario = resolve(base, seq.simulate);
   s.out_dir = (out / "sim" / seq.name).string();
-  s.args = {"simulate", "--scenario", s.scenario, "--out", s.out_dir};
+  // --force: an outdated simulation is rendered again over its earlier folder (simulate
+  // replaces only a simulator output, and only when the new one is whole).
+  s.args = {"simulate", "--scenario", s.scenario, "--out", s.out_dir, "--force"};
   const std::string end = seq.frames.substr(seq.frames.find(':') + 1);
   // Only the frames the cells read are simulated.
   if (!seq.frames.empty() && !end.empty()) s.args.insert(s.args.end(), {"--frames", end});

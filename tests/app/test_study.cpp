@@ -151,6 +151,16 @@ TEST(Study, InterruptedAndResumedGivesTheAggregateOfASequentialRun) {
   const auto after = finished_cells(parallel);
   for (const auto& [file, time] : done) EXPECT_TRUE(after.at(file) == time) << file << " redone";
   expect_same_tree(sequential / "aggregate", parallel / "aggregate");
+  // An outdated simulation (another binary, say) is rendered again over its earlier folder,
+  // which `simulate` replaces only with --force.
+  fs::path sim_json;
+  for (const auto& e : fs::directory_iterator(sequential / "sim")) {
+    if (e.path().extension() == ".json") sim_json = e.path();
+  }
+  ASSERT_FALSE(sim_json.empty()) << "no simulation in the sample study";
+  fs::remove(sim_json);
+  ASSERT_EQ(run_study(sequential, 1), 0) << read_file(sequential.string() + ".stdout");
+  EXPECT_TRUE(fs::exists(sim_json)) << "the simulation was not run again";
   // The cells' own results too (run.json and result.json name their folders).
   for (const auto& [file, time] : after) {
     const fs::path rel = fs::relative(fs::path(file).parent_path(), parallel);
