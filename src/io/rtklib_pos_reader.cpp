@@ -72,9 +72,13 @@ class PosLine {
 std::pair<double, std::size_t> read_time(const PosLine& p) {
   if (p.size() > 0 && p.at(0).find('/') != std::string_view::npos) {
     const std::string date(p.at(0));
-    const std::string text = date.substr(0, 4) + "-" + date.substr(5, 2) + "-" + date.substr(8, 2) +
-                             " " + std::string(p.size() > 1 ? p.at(1) : "");
-    const auto t = date.size() == 10 ? parse_datetime_seconds(text) : std::nullopt;
+    // yyyy/mm/dd: checked before it is cut up (a shorter date would cut out of range).
+    const bool shaped = date.size() == 10 && date[4] == '/' && date[7] == '/';
+    const std::string text = shaped ? date.substr(0, 4) + "-" + date.substr(5, 2) + "-" +
+                                          date.substr(8, 2) + " " +
+                                          std::string(p.size() > 1 ? p.at(1) : "")
+                                    : std::string();
+    const auto t = shaped ? parse_datetime_seconds(text) : std::nullopt;
     if (!t) p.fail("time '" + date + " ...' is not yyyy/mm/dd hh:mm:ss.sss");
     return {*t, 2};
   }

@@ -141,6 +141,9 @@ TEST(RtklibPos, BadLinesAreErrorsAtTheirLine) {
   EXPECT_NE(std::string(cut.what()).find("Q"), std::string::npos) << cut.what();
   const Error date = error_for("date.pos", header + "2011/13/26 13:02:26.000 49 8 1 1 9\n");
   EXPECT_EQ(date.where().line, 3);
+  // Found by fuzz_rtklib_pos: a date shorter than yyyy/mm/dd was cut out of range (a crash).
+  const Error short_date = error_for("short.pos", header + "2/09/26 13:0N 49 8 1 1 9\n");
+  EXPECT_EQ(short_date.where().line, 3);
 }
 
 }  // namespace
