@@ -20,6 +20,7 @@ void print_info(const RecordingInfo& info) {
               << info.frames << " sweeps over " << span << " (first to last sweep start)\n"
               << "  times: " << info.time_source << "\n";
   }
+  if (!info.rate_note.empty()) std::cout << "  note: " << info.rate_note << "\n";
   if (!info.skipped.empty()) std::cout << "  also: " << info.skipped << "\n";
   if (info.format == "Velodyne pcap") {
     std::cout << "  GPS: " << info.gps_fixes << " fixes, " << info.gps_fixes_during_sweeps

@@ -1,5 +1,7 @@
 #include "lidar_slam/io/recording_info.h"
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "lidar_slam/common/error.h"
@@ -22,6 +24,31 @@ std::string config_of(VelodyneModel model) {
   }
 }
 
+// Data packets per second each model sends in single-return mode (the manuals' figures:
+// 1808 HDL-32E, 754 VLP-16 and Puck Hi-Res, 1507 VLP-32C); dual return doubles them.
+double packets_per_second(VelodyneModel model, VelodyneReturnMode mode) {
+  double rate = 754.0;
+  if (model == VelodyneModel::kHdl32e) rate = 1808.0;
+  if (model == VelodyneModel::kVlp32c) rate = 1507.0;
+  return mode == VelodyneReturnMode::kDual ? 2 * rate : rate;
+}
+
+// A packet rate far from the model's says the factory byte, or the capture, is not what it
+// seems (the example velodyne_vlp16.pcap says HDL-32E at the VLP-16's rate).
+std::string rate_note(const VelodyneCaptureSummary& s) {
+  const double span = s.last_time - s.first_time;
+  if (s.data_packets < 20 || !(span > 0)) return {};
+  const double measured = static_cast<double>(s.data_packets - 1) / span;
+  const double expected = packets_per_second(s.model, s.mode);
+  if (std::abs(measured / expected - 1.0) < 0.2) return {};
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "%.0f data packets/s, where a %s sends %.0f: the factory byte may be wrong, or "
+                "packets were lost",
+                measured, velodyne_model_name(s.model), expected);
+  return text;
+}
+
 void add_sweeps(const VelodyneSweeps& sweeps, RecordingInfo& info) {
   const VelodyneCaptureSummary& s = sweeps.summary();
   info.sensor = std::string(velodyne_model_name(s.model)) + ", " +
@@ -33,6 +60,7 @@ void add_sweeps(const VelodyneSweeps& sweeps, RecordingInfo& info) {
   info.time_source = sweeps.time_source();
   info.skipped = s.skipped;
   info.config = config_of(s.model);
+  info.rate_note = rate_note(s);
 }
 
 void add_pcap_gps(RecordingInfo& info) {

@@ -14,6 +14,7 @@
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/io/frame_source.h"
 #include "lidar_slam/io/gps_log.h"
+#include "lidar_slam/io/recording_info.h"
 #include "lidar_slam/io/time_parse.h"
 #include "lidar_slam/io/velodyne_sweeps.h"
 #include "scratch_dir.h"
@@ -92,6 +93,23 @@ TEST(VelodyneRecordings, Hdl32eGprmcTrackIsOnTheSweepsClock) {
   // The sensor's clock follows the GPS's PPS: its first sweep is within 2 s of the fix.
   const FrameSource source = FrameSource::open(kHdl32);
   EXPECT_NEAR(source.stamps().front(), utc, 2.0);
+}
+
+// SOURCE.md: velodyne_vlp16.pcap says HDL-32E in its factory byte; its packet rate is the
+// VLP-16's, and info says so. The HDL-32E capture's rate fits its model.
+TEST(VelodyneRecordings, InfoFlagsAPacketRateThatDoesNotFitTheModel) {
+  const RecordingInfo odd =
+      inspect_recording((kRecordings / "velodyne_pcap" / "velodyne_vlp16.pcap").string());
+  EXPECT_EQ(odd.sensor, "HDL-32E, strongest return");
+  EXPECT_TRUE(contains(odd.rate_note, "754 data packets/s, where a HDL-32E sends 1808"))
+      << odd.rate_note;
+  const RecordingInfo hdl = inspect_recording(kHdl32);
+  EXPECT_TRUE(hdl.rate_note.empty()) << hdl.rate_note;
+  EXPECT_EQ(hdl.frames, 6U);
+  EXPECT_EQ(hdl.gps_fixes, 2U);
+  EXPECT_EQ(hdl.gps_fixes_during_sweeps, 0U);  // 22:02:43 and :44, sweeps from :44.47
+  ASSERT_EQ(hdl.commands.size(), 1U);          // run only: no GPS to compare against
+  EXPECT_TRUE(contains(hdl.commands[0], "--config configs/hdl32e.yaml"));
 }
 
 // Nebula's VLP-16 cloud (binary PCD: x y z F4, intensity return_type U1, channel U2, azimuth

@@ -18,8 +18,9 @@ struct RecordingInfo {
   std::size_t frames = 0;                      ///< sweeps
   double first_stamp = 0.0, last_stamp = 0.0;  ///< epoch seconds of the first and last sweep
   std::string time_source;
-  std::string skipped;                      ///< what the reader passed over
-  std::size_t gps_fixes = 0;                ///< accepted fixes of the recording's own GPS track
+  std::string skipped;        ///< what the reader passed over
+  std::string rate_note;      ///< set when the packet rate does not fit the model (see info)
+  std::size_t gps_fixes = 0;  ///< accepted fixes of the recording's own GPS track
   std::size_t gps_fixes_during_sweeps = 0;  ///< of those, between the first and last sweep
   std::string gps_note;                     ///< why there is none, or how it was read
   std::string config;                       ///< the shipped config for the sensor
