@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "lidar_slam/app/compare_backends.h"
 #include "lidar_slam/app/compare_job.h"
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/config/config.h"
@@ -12,6 +13,7 @@ namespace {
 
 struct CompareArgs {
   std::string config, methods = "lego,refined,gpf", frames;
+  std::string backends;  ///< --backends: empty runs the config's own back end
   std::string reference, align;
   double first_metres = 0.0, clock_offset = 0.0, max_gap = 0.0, max_drift_pct = 0.0;
   CLI::Option* options[5] = {};  // reference, align, first-metres, clock-offset, max-gap
@@ -82,6 +84,9 @@ Action add_compare_command(CLI::App& app) {
   gps->excludes(gt);
   sub->add_option("--methods", a->methods, "comma-separated: lego,refined,gpf");
   sub->add_option("--out", r.out_dir, "results folder (OUT/<method>/ per run)")->required();
+  sub->add_option("--backends", a->backends,
+                  "comma-separated back-end presets: lego_loam,lidar_slam (OUT/<backend>/<method>/ "
+                  "when several)");
   sub->add_option("--frames", a->frames, "A:B, frames A to B-1 of the sequence");
   a->options[0] = sub->add_option("--reference", a->reference, "OXTS: ins (velocities) | gps")
                       ->check(CLI::IsMember({"ins", "gps"}));
@@ -120,6 +125,12 @@ Action add_compare_command(CLI::App& app) {
     if (*a->max_drift) req.max_drift_pct = a->max_drift_pct;
     req.config_file = a->config;
     req.command_line = command_line(sub);
+    if (!a->backends.empty()) {
+      const BackendCompareOutcome outcome =
+          run_compare_backends(config, req, split_methods(a->backends));
+      std::cout << outcome.summary;
+      return outcome.passed ? exit_code::kOk : exit_code::kRegression;
+    }
     const CompareOutcome outcome = run_compare(config, req);
     if (!outcome.interrupted_method.empty()) {
       std::cerr << "lidar_slam: " << outcome.summary;

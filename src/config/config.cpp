@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <type_traits>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "lidar_slam/common/error.h"
+#include "lidar_slam/config/backend_preset.h"
 #include "lidar_slam/config/yaml_reader.h"
 
 namespace lidar_slam {
@@ -37,14 +39,26 @@ std::string quote(const std::string& text) {
   return out + "\"";
 }
 
+/// Per preset key ("mapping.ground_weight"), how the resolved config shows it: filled by the
+/// preset (written commented out, so that a changed `backend:` fills it again) or given.
+using KeyNotes = std::map<std::string, std::string>;
+
 /// Writes the resolved config as commented YAML, in the order the visit functions list.
 class YamlWriter {
  public:
-  explicit YamlWriter(std::ostringstream& out, int indent = 0) : out_(out), indent_(indent) {}
+  YamlWriter(std::ostringstream& out, const KeyNotes& filled, int indent = 0,
+             std::string prefix = "")
+      : out_(out), filled_(filled), indent_(indent), prefix_(std::move(prefix)) {}
 
   template <class T>
   void field(const char* key, const T& value, const char* doc, double = 0, double = 0) {
-    pad() << key << ": " << render(value) << "  # " << doc << "\n";
+    const auto note = filled_.find(prefix_ + key);
+    if (note == filled_.end()) {
+      pad() << key << ": " << render(value) << "  # " << doc << "\n";
+    } else {
+      pad() << "# " << key << ": " << render(value) << "  # " << doc << " [" << note->second
+            << "]\n";
+    }
   }
 
   void choice(const char* key, const std::string& value, const char* doc,
@@ -55,7 +69,7 @@ class YamlWriter {
   template <class S>
   void section(const char* key, S& sub, const char* doc) {
     pad() << key << ":  # " << doc << "\n";
-    YamlWriter child(out_, indent_ + 2);
+    YamlWriter child(out_, filled_, indent_ + 2, prefix_ + key + ".");
     visit(child, sub);
   }
 
@@ -75,8 +89,32 @@ class YamlWriter {
   }
 
   std::ostringstream& out_;
+  const KeyNotes& filled_;
   int indent_;
+  std::string prefix_;
 };
+
+/// The preset keys the config's own text sets: only those win over the preset.
+std::set<std::string> given_backend_keys(const YAML::Node& root) {
+  std::set<std::string> given;
+  for (const char* section : {"odometry", "mapping"}) {
+    const YAML::Node node = root[section];
+    if (!node || !node.IsMap()) continue;
+    for (const auto& kv : node) {
+      const std::string key = std::string(section) + "." + kv.first.Scalar();
+      if (backend_preset_keys().count(key)) given.insert(key);
+    }
+  }
+  return given;
+}
+
+KeyNotes filled_by_preset(const Config& config) {
+  KeyNotes notes;
+  for (const std::string& key : backend_preset_keys()) {
+    if (!backend_key_given(config, key)) notes[key] = "backend preset " + config.backend;
+  }
+  return notes;
+}
 
 }  // namespace
 
@@ -141,6 +179,12 @@ Config parse_config(const std::string& yaml_text, const std::string& name) {
     YamlReader reader(root, name, "");
     visit(reader, config);
     reader.reject_unknown();
+    // The keys the text left out still hold lidar_slam's values (the defaults): the preset
+    // named in the text fills them.
+    config.backend_given = given_backend_keys(root);
+    const std::string backend = config.backend;
+    config.backend = "lidar_slam";
+    config = with_backend(config, backend);
   }
   validate_config(config, name);
   return config;
@@ -156,8 +200,10 @@ Config load_config(const std::string& path) {
 
 std::string dump_config(const Config& config) {
   std::ostringstream out;
-  out << "# lidar_slam resolved configuration: every key with the value used.\n";
-  YamlWriter writer(out);
+  out << "# lidar_slam resolved configuration: every key with the value used (the keys a back-end\n"
+         "# preset filled are commented out, so that another backend: fills them again).\n";
+  const KeyNotes filled = filled_by_preset(config);
+  YamlWriter writer(out, filled);
   Config copy = config;
   visit(writer, copy);
   return out.str();

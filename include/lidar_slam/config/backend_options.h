@@ -1,6 +1,7 @@
 #pragma once
 // Options of the back end: two-step odometry and scan-to-map mapping.
-// Defaults follow LeGO-LOAM (shared/reference/lego_loam.md sections 5-6).
+// The defaults are ours (`backend: lidar_slam`); `backend: lego_loam` sets LeGO-LOAM's values
+// (shared/reference/lego_loam.md sections 5-6) through backend_preset.h.
 #include <string>
 
 #include "lidar_slam/config/field.h"
@@ -43,7 +44,7 @@ void visit(V& v, OdometryOptions& o) {
 
 struct MappingOptions {
   bool enabled = true;
-  int every_n_frames = 1;  ///< scan-to-map cadence (LeGO: about 3 at 10 Hz)
+  int every_n_frames = 1;  ///< scan-to-map cadence (LeGO: about every 4th 10 Hz frame)
   /// Metres between keyframes. LeGO takes 0.3; 0.6 (a keyframe every frame or two at
   /// off-road speeds) drifts less on the simulated drives and updates the map less often
   /// (offroad_atv, 1000 frames: 0.50 % against 0.79 %, 153 against 145 frames/s).

@@ -1,5 +1,6 @@
 #pragma once
 // The whole resolved configuration of one run, and its YAML load/dump.
+#include <set>
 #include <string>
 
 #include "lidar_slam/config/backend_options.h"
@@ -10,6 +11,11 @@
 namespace lidar_slam {
 
 struct Config {
+  /// Back-end preset, lidar_slam | lego_loam (backend_preset.h): fills the odometry and
+  /// mapping keys the config does not set itself.
+  std::string backend = "lidar_slam";
+  /// The preset keys ("mapping.ground_weight", ...) the config's text set itself; not a key.
+  std::set<std::string> backend_given;
   SensorOptions sensor;
   GroundOptions ground;
   SegmentationOptions segmentation;
@@ -21,6 +27,9 @@ struct Config {
 
 template <class V>
 void visit(V& v, Config& c) {
+  v.choice("backend", c.backend,
+           "lidar_slam | lego_loam (back-end preset; the keys it filled are commented out)",
+           {"lidar_slam", "lego_loam"});
   v.section("sensor", c.sensor, "the LiDAR and its mount");
   v.section("ground", c.ground, "ground extraction");
   v.section("segmentation", c.segmentation, "point segmentation");
