@@ -57,6 +57,21 @@ std::string report_markdown(const BackendCompareOutcome& out, const CompareReque
   return md.str();
 }
 
+/// OUT/table.{md,csv,json} and OUT/report.md; returns the summary's table and file lines.
+std::string write_combined(const BackendCompareOutcome& out, const CompareRequest& request) {
+  const fs::path dir(request.out_dir);
+  const std::string table = drift_table_markdown(out.rows, true);
+  write_text_file((dir / "table.md").string(), table + "\n" + ratio_table_markdown(out.ratios));
+  write_text_file((dir / "table.csv").string(), drift_table_csv(out.rows, true));
+  write_text_file((dir / "table.json").string(), drift_table_json(out.rows, true));
+  const std::string sequence = out.backends.front().second.sequence;
+  // report.md is the folder's entry point: written last, so it exists only when all else does.
+  write_text_file((dir / "report.md").string(), report_markdown(out, request, sequence));
+  return table + "\n" + ratio_table_markdown(out.ratios) + "wrote " + request.out_dir +
+         "/{table.md, table.csv, table.json, report.md} and " + request.out_dir +
+         "/<backend>/ per back end\n";
+}
+
 }  // namespace
 
 std::vector<BackendRatio> refined_over_lego(
@@ -89,6 +104,7 @@ BackendCompareOutcome run_compare_backends(const Config& config, const CompareRe
   BackendCompareOutcome out;
   if (backends.size() == 1) {
     CompareOutcome one = run_compare(with_backend(config, backends[0]), request);
+    out.interrupted = one.interrupted_method;
     out.passed = one.gate.passed();
     out.summary = one.summary;
     out.rows = one.rows;
@@ -101,6 +117,12 @@ BackendCompareOutcome run_compare_backends(const Config& config, const CompareRe
     CompareRequest sub = request;
     sub.out_dir = (fs::path(request.out_dir) / backend).string();
     CompareOutcome outcome = run_compare(with_backend(config, backend), sub);
+    if (!outcome.interrupted_method.empty()) {
+      out.interrupted = backend + "/" + outcome.interrupted_method;
+      out.summary = outcome.summary;
+      out.backends.emplace_back(backend, std::move(outcome));
+      return out;
+    }
     for (DriftRow row : outcome.rows) {
       row.method = backend + "/" + row.method;
       out.rows.push_back(row);
@@ -111,18 +133,7 @@ BackendCompareOutcome run_compare_backends(const Config& config, const CompareRe
     out.backends.emplace_back(backend, std::move(outcome));
   }
   out.ratios = refined_over_lego(out.backends);
-  const fs::path dir(request.out_dir);
-  const std::string table = drift_table_markdown(out.rows, true);
-  write_text_file((dir / "table.md").string(), table + "\n" + ratio_table_markdown(out.ratios));
-  write_text_file((dir / "table.csv").string(), drift_table_csv(out.rows, true));
-  write_text_file((dir / "table.json").string(), drift_table_json(out.rows, true));
-  const std::string sequence = out.backends.front().second.sequence;
-  // report.md is the folder's entry point: written last, so it exists only when all else does.
-  write_text_file((dir / "report.md").string(), report_markdown(out, request, sequence));
-  summary << table << "\n"
-          << ratio_table_markdown(out.ratios) << "wrote " << request.out_dir
-          << "/{table.md, table.csv, table.json, report.md} and " << request.out_dir
-          << "/<backend>/ per back end\n";
+  summary << write_combined(out, request);
   out.summary = summary.str();
   return out;
 }

@@ -128,6 +128,10 @@ Action add_compare_command(CLI::App& app) {
     if (!a->backends.empty()) {
       const BackendCompareOutcome outcome =
           run_compare_backends(config, req, split_methods(a->backends));
+      if (!outcome.interrupted.empty()) {
+        std::cerr << "lidar_slam: " << outcome.summary;
+        return exit_code::kInterrupted;
+      }
       std::cout << outcome.summary;
       return outcome.passed ? exit_code::kOk : exit_code::kRegression;
     }

@@ -22,6 +22,9 @@ struct BackendCompareOutcome {
   std::vector<BackendRatio> ratios;  ///< back ends that ran both lego and refined
   bool passed = true;                ///< every back end's gate passed
   std::string summary;
+  /// "<backend>/<method>" whose run a SIGINT/SIGTERM cut short, empty when all finished; then
+  /// the back ends after it did not run and OUT/ got no table or report.
+  std::string interrupted;
 };
 
 /// Several back ends: the layout above. One back end: the plain compare layout (OUT/<method>/)
