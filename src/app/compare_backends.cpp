@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "lidar_slam/common/atomic_file.h"
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/config/backend_preset.h"
 #include "lidar_slam/report/drift_report.h"
@@ -58,8 +59,8 @@ std::string report_markdown(const BackendCompareOutcome& out, const CompareReque
 }
 
 /// OUT/table.{md,csv,json} and OUT/report.md; returns the summary's table and file lines.
-std::string write_combined(const BackendCompareOutcome& out, const CompareRequest& request) {
-  const fs::path dir(request.out_dir);
+std::string write_combined(const BackendCompareOutcome& out, const CompareRequest& request,
+                           const fs::path& dir) {
   const std::string table = drift_table_markdown(out.rows, true);
   write_text_file((dir / "table.md").string(), table + "\n" + ratio_table_markdown(out.ratios));
   write_text_file((dir / "table.csv").string(), drift_table_csv(out.rows, true));
@@ -112,14 +113,20 @@ BackendCompareOutcome run_compare_backends(const Config& config, const CompareRe
     out.ratios = refined_over_lego(out.backends);
     return out;
   }
+  // The whole folder, every back end's included, is written beside --out and swapped in when
+  // finished, as a single compare's is.
+  StagedFolder staged(request.out_dir, request.force, "table.json", UnfinishedFolder::kDiscard);
+  const fs::path dir(staged.dir());
   std::ostringstream summary;
   for (const std::string& backend : backends) {
     CompareRequest sub = request;
-    sub.out_dir = (fs::path(request.out_dir) / backend).string();
+    sub.out_dir = (dir / backend).string();
+    sub.force = false;  // a fresh folder inside the staged one
     CompareOutcome outcome = run_compare(with_backend(config, backend), sub);
     if (!outcome.interrupted_method.empty()) {
       out.interrupted = backend + "/" + outcome.interrupted_method;
-      out.summary = outcome.summary;
+      out.summary = "compare INTERRUPTED during " + out.interrupted +
+                    "; no table written, the finished runs are in " + staged.keep_partial() + "/\n";
       out.backends.emplace_back(backend, std::move(outcome));
       return out;
     }
@@ -133,7 +140,8 @@ BackendCompareOutcome run_compare_backends(const Config& config, const CompareRe
     out.backends.emplace_back(backend, std::move(outcome));
   }
   out.ratios = refined_over_lego(out.backends);
-  summary << write_combined(out, request);
+  summary << write_combined(out, request, dir);
+  staged.commit();
   out.summary = summary.str();
   return out;
 }

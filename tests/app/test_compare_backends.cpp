@@ -137,6 +137,13 @@ TEST(CompareBackends, EachCellIsASeparateRunAndEvalUnderThatPreset) {
       EXPECT_EQ(table[i][column], eval_json[field]) << column;
     }
   }
+  // A second compare into the same folder needs --force, as every command's does.
+  EXPECT_EQ(cli("compare --config " + (seq / "config.yaml").string() + " --input " + seq.string() +
+                    reference + " --methods lego --backends lego_loam,lidar_slam" +
+                    " --quiet --out " + out.string(),
+                dir / "again.log"),
+            2)
+      << slurp(dir / "again.log");
   // The presets do differ: the same method gives another trajectory under each.
   EXPECT_NE(slurp(out / "lego_loam" / "refined" / "trajectory.tum"),
             slurp(out / "lidar_slam" / "refined" / "trajectory.tum"));
