@@ -10,6 +10,7 @@
 
 #include "lidar_slam/common/atomic_file.h"
 #include "lidar_slam/common/error.h"
+#include "lidar_slam/config/backend_preset.h"
 #include "lidar_slam/config/config.h"
 #include "lidar_slam/config/yaml_reader.h"
 
@@ -106,7 +107,8 @@ void read_grid(const YAML::Node& node, const std::string& file, StudyManifest& m
   std::set<std::string> seen;
   for (const auto& kv : node) {
     const std::string key = kv.first.Scalar();
-    if (!config_has_key(defaults, split(key, '.'), 0)) {
+    // The resolved config writes the keys a back-end preset filled commented out.
+    if (!config_has_key(defaults, split(key, '.'), 0) && !backend_preset_keys().count(key)) {
       throw_input_error(file, line_of(kv.first), "grid key '" + key + "' is not a config key");
     }
     if (key == "ground.method") {
