@@ -1,6 +1,6 @@
 // `lidar_slam run` and `lidar_slam compare` twice on the same input and config give the same
-// bytes in every output file. lidar_slam starts no threads of its own and runs Ceres with one,
-// so the claim is "the same run twice", nothing about thread counts. Only measured speed
+// bytes in every output file, single-threaded (compare --jobs has its own test,
+// CompareJobs.*), so the claim is "the same run twice". Only measured speed
 // (run.json's timing fields, the Hz column of the tables) and the command line, which names the
 // output folder, may differ; binary and trajectory files are compared byte for byte.
 #include <gtest/gtest.h>
