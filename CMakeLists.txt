@@ -152,13 +152,19 @@ endif()
 
 if(LIDAR_SLAM_FUZZ)
   file(GLOB fuzz_sources CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/tests/fuzz/*.cpp")
-  # Every parser lives in io/ or config/, so the targets link ls_io only: a half-finished
-  # back end or app layer never blocks fuzzing the readers.
+  # A target links the layer of its parser only (ls_io for the readers in io/ and config/),
+  # so a half-finished back end or app layer never blocks fuzzing the readers.
+  set(fuzz_layer_fuzz_baseline ls_eval)
+  set(fuzz_layer_fuzz_scenario ls_sim)
   foreach(src ${fuzz_sources})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_compile_options(${name} PRIVATE ${LIDAR_SLAM_WARNINGS})
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
-    target_link_libraries(${name} PRIVATE ls_io)
+    if(DEFINED fuzz_layer_${name})
+      target_link_libraries(${name} PRIVATE ${fuzz_layer_${name}})
+    else()
+      target_link_libraries(${name} PRIVATE ls_io)
+    endif()
   endforeach()
 endif()

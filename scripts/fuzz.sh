@@ -1,23 +1,39 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (tests/fuzz/fuzz_*.cpp) with clang + ASan + UBSan into
-# build-fuzz and runs each for SECONDS, one after the other (one core: the machine is shared).
-# Prints executions, coverage and findings per target and records them in docs/FUZZING.md:
-# the table between the fuzz.sh markers is the latest run, and one row per target and run is
-# appended to the run log, so the total time each target has been fuzzed stays on record.
+# build-fuzz and runs each for SECONDS, starting from the committed seeds in
+# tests/fuzz/corpus/<target>/ and an empty working corpus, so that a run's figures depend on
+# the command and the commit only (and on the machine's speed: runs are time-bounded).
 #
-# Usage: bash scripts/fuzz.sh [SECONDS] [TARGET...]      (default: 60 s, every target)
-# Findings land in build-fuzz/fuzz-artifacts/<target>/ (crash-*, leak-*, timeout-*, oom-*);
-# reproduce one with: build-fuzz/<target> <artifact>. Each becomes a test in
+# Usage: bash scripts/fuzz.sh [--check] [--jobs N] [SECONDS] [TARGET...]
+#   SECONDS   per target (default 60); every target when none is named
+#   --jobs N  run N targets at a time (default 1), each under nice -n 19
+#   --check   CI mode: exit 1 on any finding or build failure, leave docs/FUZZING.md alone
+# Without --check the table between the fuzz.sh markers in docs/FUZZING.md is replaced by
+# this run's figures (executions, coverage, corpus size, findings per target).
+# Findings land in BUILD/fuzz-artifacts/<target>/ (crash-*, leak-*, timeout-*, oom-*);
+# reproduce one with: BUILD/<target> <artifact>. Each becomes a test in
 # tests/io/test_fuzz_regressions.cpp.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+check=0
+jobs=1
+while (($# > 0)); do
+  case $1 in
+    --check) check=1 ;;
+    --jobs)
+      jobs=${2:-}
+      shift
+      ;;
+    *) break ;;
+  esac
+  shift
+done
 seconds=${1:-60}
 shift || true
 build=${LIDAR_SLAM_FUZZ_BUILD:-$root/build-fuzz}
 doc=$root/docs/FUZZING.md
-
-if ! [[ $seconds =~ ^[0-9]+$ ]] || ((seconds == 0)); then
-  echo "usage: $0 [SECONDS] [TARGET...]" >&2
+if ! [[ $seconds =~ ^[0-9]+$ && $jobs =~ ^[0-9]+$ ]] || ((seconds == 0 || jobs == 0)); then
+  echo "usage: $0 [--check] [--jobs N] [SECONDS] [TARGET...]" >&2
   exit 2
 fi
 if (($# > 0)); then
@@ -28,87 +44,109 @@ else
     targets+=("$(basename "$src" .cpp)")
   done
 fi
+command_line="bash scripts/fuzz.sh --jobs $jobs $seconds${*:+ $*}"
 
+launcher=()
+command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-  -DLIDAR_SLAM_FUZZ=ON -DLIDAR_SLAM_TESTS=OFF -DLIDAR_SLAM_BENCHMARKS=OFF > /dev/null
+  -DLIDAR_SLAM_FUZZ=ON -DLIDAR_SLAM_TESTS=OFF -DLIDAR_SLAM_BENCHMARKS=OFF "${launcher[@]}" > /dev/null
+build_targets=()
+for t in "${targets[@]}"; do build_targets+=(--target "$t"); done
+mkdir -p "$build/fuzz-logs"
+if ! cmake --build "$build" -j2 "${build_targets[@]}" > "$build/fuzz-logs/build.log" 2>&1; then
+  tail -20 "$build/fuzz-logs/build.log" >&2
+  echo "fuzz.sh: build failed, see $build/fuzz-logs/build.log" >&2
+  exit 1
+fi
 
 # Leaks are findings too; UBSan stops at the first report so it is recorded as a crash.
 export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 
-# One fuzzer on one core (LIDAR_SLAM_FUZZ_CPU, default 1): the other core stays free for
-# builds and tests of the engineers sharing the machine.
-pin=()
-command -v taskset > /dev/null && pin=(taskset -c "${LIDAR_SLAM_FUZZ_CPU:-1}")
+# One target: fresh working corpus, the committed seeds read-only after it (libFuzzer adds
+# new inputs to the first folder only). -timeout: one input taking 10 s is a hang;
+# -rss_limit_mb: a parser that sizes a buffer from a header must not take more than 2 GB.
+run_target() {
+  local t=$1 artifacts=$build/fuzz-artifacts/$1 corpus=$build/fuzz-corpus/$1
+  rm -rf "$corpus"
+  mkdir -p "$artifacts" "$corpus"
+  local status=0
+  nice -n 19 "$build/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" "$root/tests/fuzz/corpus/$t" \
+    > "$build/fuzz-logs/$t.log" 2>&1 || status=$?
+  echo "$status" > "$build/fuzz-logs/$t.status"
+}
 
-commit=$(git -C "$root" rev-parse --short HEAD 2> /dev/null || echo unknown)
-stamp=$(date -u +%Y-%m-%dT%H:%MZ)
-rows=()
-printf '%-20s %8s %12s %8s %8s  %s\n' target seconds executions cov ft findings
 for t in "${targets[@]}"; do
-  log=$build/fuzz-logs/$t.log
-  artifacts=$build/fuzz-artifacts/$t
-  corpus=$build/fuzz-corpus/$t
-  seeds=$root/tests/fuzz/corpus/$t
-  mkdir -p "$(dirname "$log")" "$artifacts" "$corpus" "$seeds"
-  if ! cmake --build "$build" --target "$t" -j2 > "$log.build" 2>&1; then
-    printf '%-20s build failed, see %s\n' "$t" "$log.build"
-    rows+=("| $stamp | $t | 0 | 0 | - | - | build failed | $commit |")
-    continue
+  mkdir -p "$build/fuzz-artifacts/$t"
+  find "$build/fuzz-artifacts/$t" -type f | wc -l > "$build/fuzz-logs/$t.before"
+done
+started=$(date +%s)
+running=0
+for t in "${targets[@]}"; do
+  if ((running == jobs)); then
+    wait -n || true
+    running=$((running - 1))
   fi
-  before=$(find "$artifacts" -type f | wc -l)
-  started=$(date +%s)
-  # -timeout: one input taking 10 s is a hang; -rss_limit_mb: a parser that sizes a buffer from
-  # a header must not be able to take more than 2 GB; both end the run with an artifact.
-  set +e
-  "${pin[@]}" "$build/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
-    -artifact_prefix="$artifacts/" "$corpus" "$seeds" > "$log" 2>&1
-  status=$?
-  set -e
-  elapsed=$(($(date +%s) - started))
+  run_target "$t" &
+  running=$((running + 1))
+done
+wait || true
+elapsed=$(($(date +%s) - started))
+
+# One summary row per target: seconds, executions, cov, ft, corpus files, findings.
+summary() {
+  local t=$1 log=$build/fuzz-logs/$1.log
+  local status execs secs last cov ft files found kind
+  status=$(cat "$build/fuzz-logs/$t.status")
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  secs=$(sed -n 's/^Done [0-9]* runs in \([0-9]*\) second.*/\1/p' "$log" | tail -1)
   last=$(grep -E '^#[0-9]+' "$log" | tail -1 || true)
   cov=$(sed -n 's/.* cov: \([0-9]*\).*/\1/p' <<< "$last")
   ft=$(sed -n 's/.* ft: \([0-9]*\).*/\1/p' <<< "$last")
-  found=$(($(find "$artifacts" -type f | wc -l) - before))
-  if ((status != 0)); then
+  files=$(find "$build/fuzz-corpus/$t" -type f | wc -l)
+  found=$(($(find "$build/fuzz-artifacts/$t" -type f | wc -l) - $(cat "$build/fuzz-logs/$t.before")))
+  if ((status != 0 || found != 0)); then
     kind=$(grep -m1 -oE 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer): [a-zA-Z-]+|runtime error: .{0,60}|deadly signal' "$log" || echo "exit $status")
-    finding="$found new: $kind"
+    echo "| $t | ${secs:-?} | ${execs:-?} | ${cov:-?} | ${ft:-?} | $files | $found: $kind |"
   else
-    finding="$found new"
+    echo "| $t | ${secs:-?} | ${execs:-?} | ${cov:-?} | ${ft:-?} | $files | 0 |"
   fi
-  printf '%-20s %8s %12s %8s %8s  %s\n' "$t" "$elapsed" "${execs:-?}" "${cov:-?}" "${ft:-?}" "$finding"
-  rows+=("| $stamp | $t | $elapsed | ${execs:-?} | ${cov:-?} | ${ft:-?} | $finding | $commit |")
-done
+}
 
-# docs/FUZZING.md: refresh the latest-run table, append to the run log, recompute totals.
-mkdir -p "$(dirname "$doc")"
-[[ -f $doc ]] || printf '# Fuzzing\n\n' > "$doc"
-grep -q '<!-- fuzz.sh:log -->' "$doc" || printf '\n## Run log (appended by scripts/fuzz.sh)\n\n| date | target | seconds | executions | cov | ft | findings | commit |\n|---|---|---|---|---|---|---|---|\n<!-- fuzz.sh:log -->\n' >> "$doc"
+rows=()
+failed=0
+for t in "${targets[@]}"; do
+  row=$(summary "$t")
+  rows+=("$row")
+  [[ $row == *"| 0 |" ]] || failed=1
+done
+header="| target | seconds | executions | cov | ft | corpus files | findings |"
+printf '%s\n|---|---|---|---|---|---|---|\n' "$header"
+printf '%s\n' "${rows[@]}"
+echo "fuzz.sh: ${#targets[@]} targets, $jobs at a time, ${elapsed} s wall"
+
+if ((check)); then
+  ((failed == 0)) || echo "fuzz.sh: findings above; logs in $build/fuzz-logs" >&2
+  exit "$failed"
+fi
+
+# docs/FUZZING.md: replace the table between the markers with this run's.
+commit=$(git -C "$root" rev-parse --short HEAD 2> /dev/null || echo unknown)
+dirty=$(git -C "$root" status --porcelain -- src include tests/fuzz 2> /dev/null | head -1)
+[[ -n $dirty ]] && commit="$commit + uncommitted changes"
 tmp=$(mktemp)
 {
-  sed '/<!-- fuzz.sh:log -->/,$d' "$doc"
+  sed '/<!-- fuzz.sh:begin -->/,$d' "$doc"
+  echo '<!-- fuzz.sh:begin -->'
+  echo "\`$command_line\` at $commit ($(date -u +%Y-%m-%dT%H:%MZ), ${elapsed} s wall on $(nproc) cores):"
+  echo
+  echo "$header"
+  echo '|---|---|---|---|---|---|---|'
   printf '%s\n' "${rows[@]}"
-  sed -n '/<!-- fuzz.sh:log -->/,$p' "$doc"
+  sed -n '/<!-- fuzz.sh:end -->/,$p' "$doc"
 } > "$tmp"
-# Totals per target over the whole log (seconds and executions summed, coverage the maximum).
-totals=$(sed -n '/^## Run log/,/<!-- fuzz.sh:log -->/p' "$tmp" | awk -F'|' '
-  NF > 8 && $3 ~ /fuzz_/ {
-    t = $3; gsub(/ /, "", t); s[t] += $4; e[t] += $5; c = $6 + 0; if (c > m[t]) m[t] = c
-    if (!(t in seen)) { seen[t] = 1; order[n++] = t }
-  }
-  END {
-    print "| target | total seconds | total executions | max cov |"
-    print "|---|---|---|---|"
-    for (i = 0; i < n; ++i) { t = order[i]; printf "| %s | %d | %d | %d |\n", t, s[t], e[t], m[t] }
-  }')
-{
-  sed '/<!-- fuzz.sh:totals:begin -->/,/<!-- fuzz.sh:totals:end -->/d' "$tmp" |
-    sed '/^## Run log/,$d'
-  printf '<!-- fuzz.sh:totals:begin -->\n## Totals (computed by scripts/fuzz.sh from the run log)\n\n%s\n<!-- fuzz.sh:totals:end -->\n\n' "$totals"
-  sed -n '/^## Run log/,$p' "$tmp"
-} > "$doc"
-rm -f "$tmp"
-# Collapse the blank lines the rewrite may leave before the totals heading.
-sed -i '/^$/N;/^\n$/D' "$doc"
-echo "summary written to $doc"
+grep -q '<!-- fuzz.sh:end -->' "$tmp" || echo '<!-- fuzz.sh:end -->' >> "$tmp"
+mv "$tmp" "$doc"
+echo "fuzz.sh: table written to $doc"
+exit "$failed"

@@ -1,6 +1,7 @@
 // lidar_slam: parse, call, print. Everything else lives in the libraries.
 #include <CLI/CLI.hpp>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <string>
@@ -61,6 +62,11 @@ int main(int argc, char** argv) {
   } catch (const Error& e) {
     std::cerr << "lidar_slam: error: " << e.what() << "\n";
     return e.kind() == ErrorKind::kInternal ? exit_code::kInternal : exit_code::kBadInput;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // The OS refused a path (permissions, a vanished folder): the user's input, not a bug.
+    // Readers turn these into Errors themselves; this catches a call that was missed.
+    std::cerr << "lidar_slam: error: " << e.path1().string() << ": " << e.code().message() << "\n";
+    return exit_code::kBadInput;
   } catch (const std::bad_alloc&) {
     std::cerr << "lidar_slam: error: out of memory\n";
     return exit_code::kInternal;

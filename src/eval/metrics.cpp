@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "lidar_slam/common/error.h"
 
 namespace lidar_slam {
 namespace {
@@ -35,6 +38,13 @@ DriftMetrics final_drift(const std::vector<AlignedFrame>& frames) {
   m.final_drift_m = e.norm();
   m.horizontal_drift_m = e.head<2>().norm();
   m.vertical_drift_m = std::abs(e.z());
+  // A NaN distance or drift would otherwise leave as "0.000 %" (NaN > 0 is false): no figure
+  // may be printed from it. Readers reject non-finite input, so reaching this is a bug.
+  if (!std::isfinite(m.distance_m) || !std::isfinite(m.final_drift_m)) {
+    throw Error(ErrorKind::kInternal, "final drift is not finite (distance " +
+                                          std::to_string(m.distance_m) + " m, drift " +
+                                          std::to_string(m.final_drift_m) + " m)");
+  }
   m.drift_pct = m.distance_m > 0.0 ? 100.0 * m.final_drift_m / m.distance_m : 0.0;
   return m;
 }

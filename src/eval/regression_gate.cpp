@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -14,14 +15,26 @@ namespace {
 
 std::int64_t line_of(const YAML::Node& node) { return node.Mark().line + 1; }
 
+// A key as text. yaml-cpp throws its own exception for a map or sequence used as a key
+// ("{a: b}: 1"), which would end the process as an internal error.
+std::string key_text(const YAML::Node& key, const std::string& file) {
+  if (!key.IsScalar()) throw_input_error(file, line_of(key), "a key must be a plain name");
+  return key.Scalar();
+}
+
 double number(const YAML::Node& node, const std::string& key, const std::string& file) {
   const YAML::Node value = node[key];
   if (!value) throw_input_error(file, line_of(node), "missing '" + key + "'");
+  double number = 0.0;
   try {
-    return value.as<double>();
+    number = value.as<double>();
   } catch (const YAML::BadConversion&) {
     throw_input_error(file, line_of(value), "'" + key + "' must be a number");
   }
+  // YAML reads .nan and .inf as numbers; a gate limit must be a figure.
+  if (!std::isfinite(number))
+    throw_input_error(file, line_of(value), "'" + key + "' is not finite");
+  return number;
 }
 
 std::string pct(double value) {
@@ -49,20 +62,20 @@ Baseline parse_baseline(const std::string& yaml_text, const std::string& name) {
   Baseline baseline;
   baseline.file = name;
   for (const auto& seq : root["sequences"]) {
-    const std::string sequence = seq.first.as<std::string>();
+    const std::string sequence = key_text(seq.first, name);
     if (!seq.second.IsMap())
       throw_input_error(name, line_of(seq.second),
                         "'" + sequence + "' must map methods to entries");
     for (const auto& method : seq.second) {
       const YAML::Node& node = method.second;
-      const std::string method_name = method.first.as<std::string>();
+      const std::string method_name = key_text(method.first, name);
       if (!node.IsMap()) {
         throw_input_error(
             name, line_of(node),
             "'" + sequence + "." + method_name + "' must be {drift_pct: X, tolerance_pct: Y}");
       }
       for (const auto& kv : node) {
-        const std::string key = kv.first.as<std::string>();
+        const std::string key = key_text(kv.first, name);
         if (key != "drift_pct" && key != "tolerance_pct" && key != "measured") {
           throw_input_error(name, line_of(kv.first), "unknown key '" + key + "'");
         }

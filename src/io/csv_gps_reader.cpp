@@ -131,9 +131,8 @@ std::optional<GpsFix> parse_row(const RowParser& row, const std::array<int, kCol
   fix.lat_deg = row.number(at[kLat], "lat");
   fix.lon_deg = row.number(at[kLon], "lon");
   fix.alt_m = row.number(at[kAlt], "alt");
-  if (std::fabs(fix.lat_deg) > 90.0 || std::fabs(fix.lon_deg) > 180.0) {
-    row.fail("lat/lon out of range");
-  }
+  const std::string problem = geodetic_problem(fix.lat_deg, fix.lon_deg, fix.alt_m);
+  if (!problem.empty()) row.fail(problem);
   if (at[kAccuracy] >= 0 && !row.field(at[kAccuracy]).empty()) {
     fix.accuracy_m = row.number(at[kAccuracy], "accuracy");
   }

@@ -1,6 +1,7 @@
 #include "lidar_slam/io/gps_log.h"
 
 #include <GeographicLib/LocalCartesian.hpp>
+#include <cmath>
 #include <filesystem>
 
 #include "csv_text.h"
@@ -95,6 +96,20 @@ FixQuality fix_from_oxts_posmode(int posmode) {
   }
 }
 
+std::string geodetic_problem(double lat_deg, double lon_deg, double height_m) {
+  if (!std::isfinite(lat_deg) || std::fabs(lat_deg) > 90.0) {
+    return "latitude " + csv_text::format("%.10g", lat_deg) + " deg is outside -90..90";
+  }
+  if (!std::isfinite(lon_deg) || std::fabs(lon_deg) > 180.0) {
+    return "longitude " + csv_text::format("%.10g", lon_deg) + " deg is outside -180..180";
+  }
+  if (!std::isfinite(height_m) || height_m < kMinHeightM || height_m > kMaxHeightM) {
+    return "height " + csv_text::format("%.10g", height_m) + " m is outside " +
+           csv_text::format("%g..%g", kMinHeightM, kMaxHeightM) + " m";
+  }
+  return {};
+}
+
 void accept_fixes(const std::vector<GpsFix>& candidates, const GpsReadOptions& options,
                   GpsLog& log) {
   const int min_rank = fix_rank(options.min_fix);
@@ -121,6 +136,12 @@ void accept_fixes(const std::vector<GpsFix>& candidates, const GpsReadOptions& o
       enu_frame.Reset(fix.lat_deg, fix.lon_deg, fix.alt_m);
     }
     enu_frame.Forward(fix.lat_deg, fix.lon_deg, fix.alt_m, fix.enu.x(), fix.enu.y(), fix.enu.z());
+    // The readers reject every position geodetic_problem names, so a NaN here is a bug.
+    if (!fix.enu.allFinite()) {
+      throw Error(ErrorKind::kInternal,
+                  "GPS fix of line " + std::to_string(fix.line) + " has a non-finite ENU position",
+                  {log.path});
+    }
     log.fixes.push_back(fix);
   }
 }
@@ -128,8 +149,9 @@ void accept_fixes(const std::vector<GpsFix>& candidates, const GpsReadOptions& o
 namespace {
 
 bool looks_like_oxts_folder(const std::filesystem::path& dir) {
-  return std::filesystem::is_directory(dir / "data") &&
-         std::filesystem::is_regular_file(dir / "timestamps.txt");
+  std::error_code ec;  // an unreadable folder is not an OXTS folder, not an internal error
+  return std::filesystem::is_directory(dir / "data", ec) &&
+         std::filesystem::is_regular_file(dir / "timestamps.txt", ec);
 }
 
 // CSV lines never start with '$', so one sentence among the first lines makes the file NMEA;

@@ -125,6 +125,9 @@ std::optional<Gga> parse_gga(const Fields& f, const LineParser& p, std::size_t l
   // geoid height is the best there is.
   g.fix.alt_m = p.number(f, 9, "altitude");
   if (!empty_field(f, 11)) g.fix.alt_m += p.number(f, 11, "geoid separation");
+  // "9000.5,N" passes the ddmm check but is 90.008 deg, which GeographicLib turns into NaN.
+  const std::string problem = geodetic_problem(g.fix.lat_deg, g.fix.lon_deg, g.fix.alt_m);
+  if (!problem.empty()) p.fail(problem);
   return g;
 }
 

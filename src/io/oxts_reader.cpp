@@ -39,20 +39,31 @@ enum OxtsField : std::size_t {
   kFieldCount
 };
 
+bool is_folder(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_directory(p, ec);
+}
+
 fs::path oxts_folder(const std::string& path) {
   const fs::path p(path);
-  if (fs::is_directory(p / "data") && fs::is_regular_file(p / "timestamps.txt")) return p;
-  if (fs::is_directory(p / "oxts")) return p / "oxts";
+  std::error_code ec;
+  if (is_folder(p / "data") && fs::is_regular_file(p / "timestamps.txt", ec)) return p;
+  if (is_folder(p / "oxts")) return p / "oxts";
   throw_input_error(path, -1, "not a KITTI OXTS folder (needs data/ and timestamps.txt)");
 }
 
+// The error-code overloads throughout: an unreadable folder is bad input, and the throwing
+// ones would end the process as an internal error.
 std::vector<fs::path> record_files(const fs::path& data_dir) {
   std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(data_dir)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".txt") {
-      files.push_back(entry.path());
+  std::error_code ec;
+  for (fs::directory_iterator it(data_dir, ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code type_ec;
+    if (it->is_regular_file(type_ec) && it->path().extension() == ".txt") {
+      files.push_back(it->path());
     }
   }
+  if (ec) throw_input_error(data_dir.string(), -1, "cannot list the folder: " + ec.message());
   // Directory order is arbitrary; the zero-padded names sort into record order.
   std::sort(files.begin(), files.end());
   return files;
@@ -62,11 +73,19 @@ bool all_digits(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
+// The number a file name of digits spells, compared as text: a name of 21 digits is just
+// not record i (std::stoull would throw out_of_range).
+bool names_record(const std::string& digits, std::size_t i) {
+  const std::size_t first = digits.find_first_not_of('0');
+  const std::string number = first == std::string::npos ? "0" : digits.substr(first);
+  return number == std::to_string(i);
+}
+
 // Record i must be file i: a gap would silently pair records with the wrong timestamps.
 void check_numbering(const std::vector<fs::path>& files) {
   for (std::size_t i = 0; i < files.size(); ++i) {
     const std::string stem = files[i].stem().string();
-    if (all_digits(stem) && std::stoull(stem) != i) {
+    if (all_digits(stem) && !names_record(stem, i)) {
       throw_input_error(files[i].string(), -1,
                         "record files are not numbered 0.." + std::to_string(files.size() - 1) +
                             " (expected record " + std::to_string(i) + " here)");
@@ -126,11 +145,8 @@ GpsFix read_record(const fs::path& file, std::size_t index) {
   if (values.empty()) throw_input_error(name, 1, "empty record");
 
   // Out of range, GeographicLib's ENU conversion returns NaN (found by fuzz_oxts).
-  if (std::fabs(values[kLat]) > 90.0 || std::fabs(values[kLon]) > 180.0) {
-    throw_input_error(
-        name, static_cast<std::int64_t>(value_line),
-        "lat/lon " + csv_text::format("%g %g", values[kLat], values[kLon]) + " out of range");
-  }
+  const std::string problem = geodetic_problem(values[kLat], values[kLon], values[kAlt]);
+  if (!problem.empty()) throw_input_error(name, static_cast<std::int64_t>(value_line), problem);
   GpsFix fix;
   fix.line = index;
   fix.lat_deg = values[kLat];

@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 #include "eval/synthetic.h"
+#include "lidar_slam/common/error.h"
 #include "lidar_slam/eval/evaluate.h"
 #include "lidar_slam/eval/kitti_segments.h"
 
@@ -16,6 +20,19 @@ Trajectory scaled(const Trajectory& in, double s) {
   Trajectory out = in;
   for (auto& sp : out) sp.pose.translation() *= s;
   return out;
+}
+
+// Issue 22: a NaN reference position made the drift NaN, printed as "0.000 %" (NaN > 0 is
+// false); a non-finite drift is an error, never a figure.
+TEST(Metrics, NonFiniteFinalDriftIsAnErrorNotAFigure) {
+  std::vector<AlignedFrame> frames(2);
+  frames[1].distance_m = std::nan("");
+  EXPECT_THROW(final_drift(frames), Error);
+  frames[1].distance_m = 10.0;
+  frames[1].reference.translation().x() = std::nan("");
+  EXPECT_THROW(final_drift(frames), Error);
+  frames[1].reference.translation().x() = 1.0;
+  EXPECT_NEAR(final_drift(frames).drift_pct, 10.0, 1e-12);
 }
 
 TEST(Metrics, OnePercentScaleErrorOnAStraightLineIsOnePercentDrift) {

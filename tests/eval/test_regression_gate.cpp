@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <exception>
+#include <utility>
+
 #include "lidar_slam/common/error.h"
 
 namespace lidar_slam {
@@ -89,6 +93,30 @@ TEST(RegressionGate, MalformedBaselineNamesTheLine) {
   }
   EXPECT_THROW(parse_baseline("sequences:\n  demo:\n    lego: {drift_pct: x}\n", "b"), Error);
   EXPECT_THROW(parse_baseline("just text", "b"), Error);
+}
+
+// Issue 22: a map or list used as a key made yaml-cpp throw its own exception (exit 1), and
+// .nan passed as a figure; each is an input Error at its line.
+TEST(RegressionGate, KeysThatAreNotNamesAndNonFiniteFiguresAreErrorsAtTheirLine) {
+  const std::pair<const char*, std::int64_t> cases[] = {
+      {"sequences:\n  ? {a: b}\n  : {lego: {drift_pct: 1, tolerance_pct: 1}}\n", 2},
+      {"sequences:\n  demo:\n    ? [lego]\n    : {drift_pct: 1, tolerance_pct: 1}\n", 3},
+      {"sequences:\n  demo:\n    lego: { {a: b}: 1, drift_pct: 1, tolerance_pct: 1}\n", 3},
+      {"sequences:\n  demo:\n    lego: {drift_pct: .nan, tolerance_pct: 1}\n", 3},
+      {"sequences:\n  demo:\n    lego:\n      drift_pct: 1\n      tolerance_pct: .inf\n", 5},
+  };
+  for (const auto& [text, line] : cases) {
+    try {
+      parse_baseline(text, "b.yaml");
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::kInput) << text;
+      EXPECT_EQ(e.where().file, "b.yaml") << text;
+      EXPECT_EQ(e.where().line, line) << text << e.what();
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "not an input Error: " << e.what() << " for " << text;
+    }
+  }
 }
 
 }  // namespace

@@ -2,11 +2,14 @@
 // and the line, never a crash, an internal error or a figure computed from garbage.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include "cli_process.h"
+#include "lidar_slam/io/nmea_sentence.h"
 #include "output_files.h"
 
 namespace lidar_slam {
@@ -19,6 +22,11 @@ const std::string kConfig = std::string(LIDAR_SLAM_SOURCE_DIR) + "/configs/vlp16
 const std::string kCorpus = std::string(LIDAR_SLAM_SOURCE_DIR) + "/tests/fuzz/corpus";
 
 fs::path scratch(const std::string& name) { return testing::scratch_dir("input_errors_cli", name); }
+
+void write_text(const fs::path& path, const std::string& text) {
+  fs::create_directories(path.parent_path());
+  std::ofstream(path, std::ios::binary) << text;
+}
 
 struct Outcome {
   int code = -1;
@@ -43,6 +51,66 @@ TEST(InputErrorsCli, RunOnTheIssue26PcdIsExit2AtFileAndLine) {
                              (dir / "scans").string(), "--out", (dir / "out").string()});
   EXPECT_EQ(o.code, 2) << o.err;
   EXPECT_NE(o.err.find(scan.string() + ":7: "), std::string::npos) << o.err;
+  EXPECT_EQ(o.err.find("internal error"), std::string::npos) << o.err;
+}
+
+// A 10 s drive east at 1 m/s as a TUM trajectory, and the NMEA log of it (no RMC: the stamps
+// are seconds of the day, 12:00:00 to 12:00:10) with `bad_latitude` in the GGA of 12:00:04.
+void write_drive(const fs::path& dir, const std::string& bad_latitude) {
+  std::string tum, nmea;
+  for (int s = 0; s <= 10; ++s) {
+    tum += std::to_string(43200 + s) + " " + std::to_string(s) + " 0 0 0 0 0 1\n";
+    char minutes[32];
+    std::snprintf(minutes, sizeof minutes, "%07.4f", 25.0 + s * 60.0 / 73000.0);
+    const std::string lat = s == 4 ? bad_latitude : "4900.0000";
+    nmea += nmea_frame("GPGGA,1200" + std::string(s < 10 ? "0" : "") + std::to_string(s) + ".00," +
+                       lat + ",N,008" + minutes + ",E,4,12,0.7,112.5,M,,M,,") +
+            "\n";
+  }
+  write_text(dir / "trajectory.tum", tum);
+  write_text(dir / "gps.nmea", nmea);
+}
+
+// Issue 22: "9000.5,N" read as latitude 90.008 deg, GeographicLib made it NaN, and eval
+// printed "final drift nan m (0.000 %)" with exit 0.
+TEST(InputErrorsCli, EvalWithALatitudePastThePoleIsExit2AtFileAndLine) {
+  const fs::path dir = scratch("pole");
+  write_drive(dir, "9000.5");
+  const Outcome o = run_cli({"eval", "--trajectory", (dir / "trajectory.tum").string(), "--gps",
+                             (dir / "gps.nmea").string(), "--out", (dir / "out").string()});
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_NE(o.err.find((dir / "gps.nmea").string() + ":5: latitude 90.0083"), std::string::npos)
+      << o.err;
+  EXPECT_EQ(o.err.find("nan"), std::string::npos) << o.err;
+}
+
+// Issue 22: a map used as a key in the baseline made yaml-cpp throw (exit 1, internal error).
+TEST(InputErrorsCli, BaselineWithAMapAsKeyIsExit2AtFileAndLine) {
+  const fs::path dir = scratch("baseline");
+  write_drive(dir, "4900.0000");
+  const fs::path baseline = dir / "baseline.yaml";
+  write_text(baseline, "sequences:\n  ? {a: b}\n  : {lego: {drift_pct: 1, tolerance_pct: 1}}\n");
+  const Outcome o = run_cli({"eval", "--trajectory", (dir / "trajectory.tum").string(), "--gps",
+                             (dir / "gps.nmea").string(), "--baseline", baseline.string(), "--out",
+                             (dir / "out").string()});
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_NE(o.err.find(baseline.string() + ":2: "), std::string::npos) << o.err;
+}
+
+// Issue 22: an OXTS record file named with 21 digits made std::stoull throw (exit 1).
+TEST(InputErrorsCli, OxtsRecordNamedWithTwentyOneDigitsIsExit2NamingTheFile) {
+  const fs::path dir = scratch("oxts");
+  std::string record = "49.011 8.4228 112.8";
+  for (int i = 3; i < 30; ++i) record += i >= 25 && i <= 27 ? " 4" : " 0.1";
+  write_text(dir / "oxts" / "data" / "0000000000.txt", record + "\n");
+  const fs::path odd = dir / "oxts" / "data" / "123456789012345678901.txt";
+  write_text(odd, record + "\n");
+  write_text(dir / "oxts" / "timestamps.txt", "2011-09-26 13:02:25.96\n2011-09-26 13:02:26.06\n");
+  write_text(dir / "trajectory.tum", "1317042145.96 0 0 0 0 0 0 1\n");
+  const Outcome o = run_cli({"eval", "--trajectory", (dir / "trajectory.tum").string(), "--gps",
+                             (dir / "oxts").string(), "--out", (dir / "out").string()});
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_NE(o.err.find(odd.string() + ": "), std::string::npos) << o.err;
   EXPECT_EQ(o.err.find("internal error"), std::string::npos) << o.err;
 }
 

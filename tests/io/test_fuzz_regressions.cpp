@@ -3,6 +3,8 @@
 // file, never in a crash, a foreign exception or an out-of-memory death.
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -209,6 +211,48 @@ TEST(FuzzRegressionOxts, LatitudeOrLongitudeOutOfRangeIsAnInputErrorAtTheRecord)
   const GpsLog log = read_gps_log(oxts_folder(dir / "edge", "90 -180").string());
   ASSERT_EQ(log.fixes.size(), 1U);
   EXPECT_TRUE(log.fixes[0].enu.allFinite());
+}
+
+// Issue 22: a record file named with 21 digits made std::stoull throw std::out_of_range
+// (exit 1, "internal error"); it is a record out of sequence like any other.
+TEST(FuzzRegressionOxts, RecordNamedWithTwentyOneDigitsIsAnInputError) {
+  const fs::path folder = oxts_folder(scratch_dir(), "49.01 8.42");
+  const fs::path odd = folder / "data" / "123456789012345678901.txt";
+  fs::copy_file(folder / "data" / "0000000000.txt", odd);
+  write_file(folder / "timestamps.txt",
+             "2011-09-26 13:02:25.964389445\n2011-09-26 13:02:26.064389445\n");
+  const Error e = error_of([&] { read_gps_log(folder.string()); });
+  EXPECT_EQ(e.kind(), ErrorKind::kInput);
+  EXPECT_EQ(e.where().file, odd.string()) << e.what();
+  EXPECT_NE(e.message().find("expected record 1"), std::string::npos) << e.what();
+}
+
+// Issue 22: an unreadable data/ folder made directory_iterator throw filesystem_error (exit
+// 1). The tests run as root, which reads any folder whatever its mode, so the child process
+// is left no free file descriptor instead: opening data/ then fails (EMFILE) at the same
+// call a missing permission fails. Exit 0: an input Error naming the folder.
+TEST(FuzzRegressionOxts, UnlistableDataFolderIsAnInputError) {
+  const fs::path folder = oxts_folder(scratch_dir(), "49.01 8.42");
+  const std::string data = (folder / "data").string();
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const rlimit none{0, 0};
+    setrlimit(RLIMIT_NOFILE, &none);
+    int code = 3;
+    try {
+      read_gps_log(folder.string());
+    } catch (const Error& e) {
+      code = e.kind() == ErrorKind::kInput && e.where().file == data ? 0 : 1;
+    } catch (...) {
+      code = 2;
+    }
+    _exit(code);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "1: wrong Error, 2: another exception, 3: no error";
 }
 
 TEST(AbsurdInput, PcdHeaderClaimingTenToTheTwelvePointsIsRejectedFromTheHeader) {

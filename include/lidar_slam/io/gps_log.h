@@ -90,6 +90,18 @@ GpsLog read_oxts(const std::string& path, const GpsReadOptions& options = {});
 GpsLog read_nmea(const std::string& path, const GpsReadOptions& options = {});
 GpsLog read_gps_csv(const std::string& path, const GpsReadOptions& options = {});
 
+/// The band of plausible heights in metres (ellipsoidal or above mean sea level): the lowest
+/// land, the Dead Sea shore at -430 m, plus the geoid's deepest undulation (-106 m) with margin;
+/// the top above any road (5.8 km) and any survey flight. A height outside it is a unit or
+/// field mistake, and in the ENU frame it would move every position of the log.
+constexpr double kMinHeightM = -1000.0;
+constexpr double kMaxHeightM = 20000.0;
+
+/// Why (lat, lon, height) is not a position a reader may accept: a non-finite value, |lat| > 90,
+/// |lon| > 180 (GeographicLib then returns NaN) or a height outside [kMinHeightM, kMaxHeightM].
+/// Empty when it is one. Every GPS reader checks each fix with it, at the fix's line.
+std::string geodetic_problem(double lat_deg, double lon_deg, double height_m);
+
 /// The rules every reader ends with: drops candidates below options.min_fix, then those whose
 /// time does not increase, then converts the rest to ENU about the first accepted fix.
 /// Counts land in log.dropped; log.rows_read is left to the reader.
