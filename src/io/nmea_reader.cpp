@@ -169,6 +169,8 @@ std::optional<RmcDate> parse_rmc(const Fields& f, const LineParser& p, std::size
   } else {
     r.fix.lat_deg = p.angle(f, 3, 90.0, 'N', 'S');
     r.fix.lon_deg = p.angle(f, 5, 180.0, 'E', 'W');
+    const std::string problem = geodetic_problem(r.fix.lat_deg, r.fix.lon_deg, r.fix.alt_m);
+    if (!problem.empty()) p.fail(problem);
   }
   return r;
 }

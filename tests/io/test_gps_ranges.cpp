@@ -1,8 +1,8 @@
-// Property: every GPS reader (NMEA, CSV, OXTS) accepts exactly the positions on Earth and
-// rejects the rest at their line. Random in-range and out-of-range latitudes, longitudes and
-// heights (fixed seed) go through each reader as the second fix of a log: an in-range one
-// must read back as written with a finite ENU position, any other must be an input Error
-// naming the file and line (issue 22: "9000.5,N" used to read as 90.008 deg and a NaN drift).
+// Property: every GPS reader (NMEA from GGA or RMC, CSV, OXTS) accepts exactly the positions on
+// Earth and rejects the rest at their line. Random in-range and out-of-range latitudes, longitudes
+// and heights (fixed seed) go through each reader as the second fix of a log: an in-range one must
+// read back as written with a finite ENU position, any other must be an input Error naming the file
+// and line (issue 22: "9000.5,N" used to read as 90.008 deg and a NaN drift).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -102,6 +102,7 @@ struct Written {
   std::string path;  ///< what read_gps_log is given
   std::string file;  ///< the file the error must name
   std::int64_t line = 0;
+  bool has_height = true;  ///< false: the format carries none and the reader gives 0
 };
 
 Written write_nmea(const fs::path& dir, const Position& p) {
@@ -109,6 +110,17 @@ Written write_nmea(const fs::path& dir, const Position& p) {
   write_text(path, gga("120000.00", "4900.0000,N", "00825.0000,E", "112.5") +
                        gga("120001.00", p.lat.nmea, p.lon.nmea, p.height.text));
   return {path, path, 2};
+}
+
+// A log of RMC only (what a Velodyne's GPS input gets): positions without a height.
+Written write_rmc(const fs::path& dir, const Position& p) {
+  const std::string path = (dir / "rmc.nmea").string();
+  write_text(
+      path,
+      nmea_frame("GPRMC,120000.00,A,4900.0000,N,00825.0000,E,0.0,0.0,260911,,,A") + "\n" +
+          nmea_frame("GPRMC,120001.00,A," + p.lat.nmea + "," + p.lon.nmea + ",0.0,0.0,260911,,,A") +
+          "\n");
+  return {path, path, 2, false};
 }
 
 Written write_csv(const fs::path& dir, const Position& p) {
@@ -139,8 +151,9 @@ void check_reader(Written (*write)(const fs::path&, const Position&), const char
   const fs::path dir = fresh_dir() / name;
   int valid = 0;
   for (int trial = 0; trial < kTrials; ++trial) {
-    const Position p = random_position(rng);
+    Position p = random_position(rng);
     const Written w = write(dir, p);
+    if (!w.has_height) p.height = {"0", 0.0, true};
     const std::string shown = std::string(name) + " trial " + std::to_string(trial) + ": " +
                               p.lat.nmea + " " + p.lon.decimal + " " + p.height.text;
     try {
@@ -165,6 +178,7 @@ void check_reader(Written (*write)(const fs::path&, const Position&), const char
 }
 
 TEST(GpsRanges, NmeaAcceptsExactlyThePositionsOnEarth) { check_reader(write_nmea, "nmea"); }
+TEST(GpsRanges, NmeaRmcOnlyAcceptsExactlyThePositionsOnEarth) { check_reader(write_rmc, "rmc"); }
 TEST(GpsRanges, CsvAcceptsExactlyThePositionsOnEarth) { check_reader(write_csv, "csv"); }
 TEST(GpsRanges, OxtsAcceptsExactlyThePositionsOnEarth) { check_reader(write_oxts, "oxts"); }
 
