@@ -64,14 +64,16 @@ export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 
 # One target: fresh working corpus, the committed seeds read-only after it (libFuzzer adds
-# new inputs to the first folder only). -timeout: one input taking 10 s is a hang;
-# -rss_limit_mb: a parser that sizes a buffer from a header must not take more than 2 GB.
+# new inputs to the first folder only). -timeout: one input taking 30 s of wall time is a
+# hang (10 s gave a false finding: a fuzz_config input of 0.09 s CPU, starved past 10 s in a
+# niced run on the shared machine); -rss_limit_mb: a parser that sizes a buffer from a
+# header must not take more than 2 GB.
 run_target() {
   local t=$1 artifacts=$build/fuzz-artifacts/$1 corpus=$build/fuzz-corpus/$1
   rm -rf "$corpus"
   mkdir -p "$artifacts" "$corpus"
   local status=0
-  nice -n 19 "$build/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  nice -n 19 "$build/$t" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" "$root/tests/fuzz/corpus/$t" \
     > "$build/fuzz-logs/$t.log" 2>&1 || status=$?
   echo "$status" > "$build/fuzz-logs/$t.status"

@@ -5,7 +5,9 @@
 #   3. runs every GoogleTest through CTest (unit, real-data integration, CLI),
 #   4. runs the drift-regression gate on the simulator and the real KITTI drive,
 #   5. runs the tests again under AddressSanitizer + UBSan (binary included), except the
-#      slow full-drive runs.
+#      slow full-drive runs,
+#   6. builds the libFuzzer targets with clang and runs each for 30 s on the committed corpus,
+#      two at a time (scripts/fuzz.sh --check: any finding fails the suite).
 # Usage: bash scripts/test.sh [BUILD_DIR]      (default: build)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -15,7 +17,7 @@ start=$(date +%s)
 stage() { echo "=== [$(( $(date +%s) - start ))s] $*"; }
 
 stage "install dependencies"
-bash scripts/install_deps.sh
+bash scripts/install_deps.sh --fuzz
 stage "build (Release)"
 bash scripts/build.sh "$build"
 stage "unit and integration tests"
@@ -48,5 +50,9 @@ if [[ "${LIDAR_SLAM_SKIP_SANITIZERS:-0}" != 1 ]]; then
   labels=$(IFS='|' && echo "${layers[*]}")
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir "$asan" --output-on-failure -j2 --timeout 1200 -L "^($labels)\$" -E "$slow"
+fi
+if [[ "${LIDAR_SLAM_SKIP_FUZZ:-0}" != 1 ]]; then
+  stage "fuzz targets (clang, ASan + UBSan): 30 s each on the committed corpus, two at a time"
+  LIDAR_SLAM_FUZZ_BUILD="$build-fuzz" bash scripts/fuzz.sh --check --jobs 2 30
 fi
 stage "all tests passed"

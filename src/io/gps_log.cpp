@@ -115,6 +115,12 @@ void accept_fixes(const std::vector<GpsFix>& candidates, const GpsReadOptions& o
   const int min_rank = fix_rank(options.min_fix);
   GeographicLib::LocalCartesian enu_frame;
   for (const GpsFix& candidate : candidates) {
+    // Each reader checks its fixes where it parses them; this catches one that does not.
+    const std::string problem =
+        geodetic_problem(candidate.lat_deg, candidate.lon_deg, candidate.alt_m);
+    if (!problem.empty()) {
+      throw_input_error(log.path, static_cast<std::int64_t>(candidate.line), problem);
+    }
     if (fix_rank(candidate.fix) < min_rank) {
       ++log.dropped[drop_reason::kBelowMinFix];
       continue;

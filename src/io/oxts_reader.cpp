@@ -93,18 +93,38 @@ void check_numbering(const std::vector<fs::path>& files) {
   }
 }
 
-std::vector<double> read_timestamps(const fs::path& file) {
+// The times of timestamps.txt, and the line of each (for the message when they do not match
+// the record files one to one).
+struct Timestamps {
   std::vector<double> stamps;
+  std::vector<std::int64_t> lines;
+  std::int64_t last_line = 0;
+};
+
+Timestamps read_timestamps(const fs::path& file) {
+  Timestamps t;
   for (const auto& line : csv_text::read_text_lines(file.string())) {
+    t.last_line = static_cast<std::int64_t>(line.number);
     if (csv_text::trim(line.text).empty()) continue;
     const auto seconds = parse_datetime_seconds(line.text);
     if (!seconds) {
-      throw_input_error(file.string(), static_cast<std::int64_t>(line.number),
+      throw_input_error(file.string(), t.last_line,
                         "expected a date-time 'YYYY-MM-DD HH:MM:SS.fffffffff'");
     }
-    stamps.push_back(*seconds);
+    t.stamps.push_back(*seconds);
+    t.lines.push_back(t.last_line);
   }
-  return stamps;
+  return t;
+}
+
+// One time per record file: the first time without a record, or the line after the last
+// time when records are left without one.
+void check_one_time_per_record(const fs::path& file, const Timestamps& t, std::size_t records) {
+  if (t.stamps.size() == records) return;
+  const std::int64_t line = t.stamps.size() > records ? t.lines[records] : t.last_line + 1;
+  throw_input_error(file.string(), line,
+                    "has " + std::to_string(t.stamps.size()) + " times but data/ has " +
+                        std::to_string(records) + " records");
 }
 
 // Status fields are integers that KITTI sometimes prints as "4.00000000000000".
@@ -175,12 +195,9 @@ GpsLog read_oxts(const std::string& path, const GpsReadOptions& options) {
   const std::vector<fs::path> files = record_files(folder / "data");
   if (files.empty()) throw_input_error((folder / "data").string(), -1, "no record files (*.txt)");
   check_numbering(files);
-  const std::vector<double> stamps = read_timestamps(timestamps_file);
-  if (stamps.size() != files.size()) {
-    throw_input_error(timestamps_file.string(), -1,
-                      "has " + std::to_string(stamps.size()) + " times but data/ has " +
-                          std::to_string(files.size()) + " records");
-  }
+  const Timestamps times = read_timestamps(timestamps_file);
+  check_one_time_per_record(timestamps_file, times, files.size());
+  const std::vector<double>& stamps = times.stamps;
 
   std::vector<GpsFix> candidates;
   candidates.reserve(files.size());

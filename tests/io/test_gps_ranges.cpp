@@ -1,8 +1,8 @@
-// Property: every GPS reader (NMEA from GGA or RMC, CSV, OXTS) accepts exactly the positions on
-// Earth and rejects the rest at their line. Random in-range and out-of-range latitudes, longitudes
-// and heights (fixed seed) go through each reader as the second fix of a log: an in-range one must
-// read back as written with a finite ENU position, any other must be an input Error naming the file
-// and line (issue 22: "9000.5,N" used to read as 90.008 deg and a NaN drift).
+// Property: every GPS reader (NMEA from GGA or RMC, CSV, OXTS, RTKLIB .pos) accepts exactly the
+// positions on Earth and rejects the rest at their line. Random in-range and out-of-range
+// latitudes, longitudes and heights (fixed seed) go through each reader as the second fix of a log:
+// an in-range one must read back as written with a finite ENU position, any other must be an input
+// Error naming the file and line (issue 22: "9000.5,N" used to read as 90.008 deg and a NaN drift).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -130,6 +130,21 @@ Written write_csv(const fs::path& dir, const Position& p) {
   return {path, path, 3};
 }
 
+// RTKLIB .pos (rtkpost's latitude/longitude/height layout): the reader checks latitude and
+// longitude itself, and accept_fixes the height for it.
+Written write_rtklib(const fs::path& dir, const Position& p) {
+  const std::string path = (dir / "log.pos").string();
+  const std::string tail = " 1 9 0.01 0.01 0.02 0 0 0 0.00 0.0\n";
+  write_text(path,
+             "% (lat/lon/height=WGS84/ellipsoidal,Q=1:fix,2:float,3:sbas,4:dgps,5:single,6:ppp)\n"
+             "%  GPST latitude(deg) longitude(deg) height(m) Q ns sdn(m) sde(m) sdu(m) sdne(m) "
+             "sdeu(m) sdun(m) age(s) ratio\n"
+             "2011/09/26 13:02:40.000 49.0 8.4 112.5" +
+                 tail + "2011/09/26 13:02:40.100 " + p.lat.decimal + " " + p.lon.decimal + " " +
+                 p.height.text + tail);
+  return {path, path, 4};
+}
+
 std::string oxts_record(const std::string& lat, const std::string& lon, const std::string& alt) {
   std::string record = lat + " " + lon + " " + alt;
   for (int i = 3; i < 30; ++i) record += i == 25 || i == 26 || i == 27 ? " 4" : " 0.1";
@@ -180,6 +195,9 @@ void check_reader(Written (*write)(const fs::path&, const Position&), const char
 TEST(GpsRanges, NmeaAcceptsExactlyThePositionsOnEarth) { check_reader(write_nmea, "nmea"); }
 TEST(GpsRanges, NmeaRmcOnlyAcceptsExactlyThePositionsOnEarth) { check_reader(write_rmc, "rmc"); }
 TEST(GpsRanges, CsvAcceptsExactlyThePositionsOnEarth) { check_reader(write_csv, "csv"); }
+TEST(GpsRanges, RtklibPosAcceptsExactlyThePositionsOnEarth) {
+  check_reader(write_rtklib, "rtklib");
+}
 TEST(GpsRanges, OxtsAcceptsExactlyThePositionsOnEarth) { check_reader(write_oxts, "oxts"); }
 
 // The case of the issue, by hand: 9000.5,N is 90.008 deg.

@@ -96,7 +96,24 @@ TEST(OxtsReader, TimestampProblemsAreErrors) {
   const fs::path two =
       write_oxts(dir / "a", {record(49, 8, 100, 0, 0, 0.3, 5), record(49, 8, 100, 0, 0, 0.3, 5)},
                  "2011-09-26 13:04:32.3\n");
-  EXPECT_THROW(read_oxts(two.string()), Error);
+  try {
+    read_oxts(two.string());
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    // Record 1 has no time: the error is where its time should be.
+    EXPECT_NE(std::string(e.what()).find("timestamps.txt:2: has 1 times but data/ has 2"),
+              std::string::npos)
+        << e.what();
+  }
+  const fs::path extra = write_oxts(dir / "c", {record(49, 8, 100, 0, 0, 0.3, 5)},
+                                    "2011-09-26 13:04:32.3\n\n2011-09-26 13:04:32.4\n");
+  try {
+    read_oxts(extra.string());
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("timestamps.txt:3: has 2 times"), std::string::npos)
+        << e.what();
+  }
   const fs::path garbled =
       write_oxts(dir / "b", {record(49, 8, 100, 0, 0, 0.3, 5), record(49, 8, 100, 0, 0, 0.3, 5)},
                  "2011-09-26 13:04:32.3\n13:04:32.4\n");
