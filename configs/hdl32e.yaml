@@ -1,10 +1,11 @@
-# Velodyne HDL-32E, 32 beams -30.67..+10.67 deg (1.333 deg steps), 10 Hz.
+# Velodyne HDL-32E, 32 beams -30.67..+10.67 deg (1.333 deg steps), 5 to 20 Hz.
+# The firings a turn depend on the rate (about 2170 at 10 Hz, 1084 at 20 Hz), so columns, rows
+# and elevations are `auto`: taken from the first scans and reported in run.json. A fixed
+# 1800 left every other column of a 20 Hz scan empty and the run lost 38 of 39 frames.
 sensor:
   name: HDL-32E
-  rows: 32
-  columns: 1800
-  elevation_bottom_deg: -30.67
-  elevation_resolution_deg: 1.3333
+  rows: auto
+  columns: auto
   min_range: 1.0
   max_range: 100.0
   scan_period: 0.1

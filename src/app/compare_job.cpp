@@ -161,6 +161,7 @@ CompareOutcome run_compare(const Config& config, const CompareRequest& request) 
     m.method = method;
     m.hz = s.hz;
     m.frames = s.frames;
+    m.status = s.status;
     m.result = evaluate(s.trajectory, reference, settings);
     out.runs.push_back(std::move(m));
   }
@@ -173,7 +174,9 @@ CompareOutcome run_compare(const Config& config, const CompareRequest& request) 
   std::vector<MethodDrift> drifts;
   std::vector<NamedResult> named;
   for (const MethodRun& m : out.runs) {
-    out.rows.push_back(make_drift_row(m.method, m.result, m.hz));
+    // A degraded or lost run keeps its row, marked, so its figure is not read as a good one.
+    const std::string label = m.status == "ok" ? m.method : m.method + " (" + m.status + ")";
+    out.rows.push_back(make_drift_row(label, m.result, m.hz));
     drifts.push_back({m.method, m.result.drift.drift_pct});
     named.push_back({m.method, &m.result});
   }

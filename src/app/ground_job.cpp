@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <iostream>
 #include <memory>
 #include <sstream>
 
@@ -10,6 +11,7 @@
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/frontend/ground_extractor.h"
 #include "lidar_slam/frontend/range_image.h"
+#include "lidar_slam/frontend/sensor_model.h"
 #include "lidar_slam/io/frame_source.h"
 #include "lidar_slam/io/labels.h"
 #include "lidar_slam/report/ground_metrics.h"
@@ -60,7 +62,8 @@ std::vector<std::string> parse_ground_methods(const std::string& list) {
   return out;
 }
 
-GroundSummary run_ground_job(const Config& config, const GroundRequest& request) {
+GroundSummary run_ground_job(const Config& configured, const GroundRequest& request) {
+  Config config = configured;
   if (request.methods.empty()) throw_usage_error("no ground method to run");
   FrameSourceOptions source_options;
   source_options.scan_period = config.sensor.scan_period;
@@ -72,6 +75,10 @@ GroundSummary run_ground_job(const Config& config, const GroundRequest& request)
     throw_usage_error("--frames selects no frame (the sequence has " +
                       std::to_string(source.size()) + ")");
   }
+  const ResolvedSensor sensor = resolve_sensor(config.sensor, source, first, end);
+  report_sensor(sensor, std::cerr);
+  config.sensor = sensor.sensor;
+  validate_config(config, request.input);
   GroundSummary summary;
   summary.view_frame = request.view_frame.value_or(first);
   if (summary.view_frame < first || summary.view_frame >= end) {

@@ -11,9 +11,11 @@
 #include "lidar_slam/app/progress.h"
 #include "lidar_slam/app/stop_signal.h"
 #include "lidar_slam/backend/pipeline.h"
+#include "lidar_slam/backend/track_health.h"
 #include "lidar_slam/common/atomic_file.h"
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/frontend/front_end.h"
+#include "lidar_slam/frontend/sensor_model.h"
 #include "lidar_slam/io/frame_source.h"
 #include "lidar_slam/io/point_cloud_io.h"
 #include "lidar_slam/io/trajectory_io.h"
@@ -86,20 +88,69 @@ struct FeatureTotals {
 };
 
 struct RunState {
+  ResolvedSensor sensor;
   Trajectory trajectory;
   std::map<std::string, StageStats> stages;
   FeatureTotals features;
   std::size_t degenerate = 0;
   std::size_t skipped = 0;
   std::size_t mapped = 0;
+  TrackHealth health;
 };
+
+/// The run's health: status, the degraded frames by cause, where the track was lost.
+nlohmann::json health_json(const TrackHealth& h) {
+  nlohmann::json causes = nlohmann::json::object();
+  for (std::size_t k = 0; k < static_cast<std::size_t>(FrameCause::kCount); ++k) {
+    const auto cause = static_cast<FrameCause>(k);
+    causes[cause_name(cause)] = h.count(cause);
+  }
+  nlohmann::json out = {{"status", h.status()},
+                        {"degraded_frames", h.degraded_frames()},
+                        {"degraded_share_limit", kDegradedShare},
+                        {"odometry_failed_frames", h.odometry_failed_frames()},
+                        {"odometry_failed_share_limit", kOdometryFailedShare},
+                        {"causes", causes}};
+  out["lost"] = h.lost() ? nlohmann::json{{"frame", h.lost_frame()}, {"reason", h.lost_reason()}}
+                         : nlohmann::json(nullptr);
+  return out;
+}
+
+/// One line when the run is not ok; empty otherwise.
+std::string health_warning(const TrackHealth& h) {
+  if (h.status() == "ok") return {};
+  std::string line = "warning: " + h.status() + " run: of " + std::to_string(h.frames()) +
+                     " frames " + std::to_string(h.degraded_frames()) + " degraded, " +
+                     std::to_string(h.odometry_failed_frames()) + " with failed odometry (" +
+                     h.causes_text() + ")";
+  if (h.lost())
+    line += "; track lost at frame " + std::to_string(h.lost_frame()) + ": " + h.lost_reason();
+  return line;
+}
+
+/// What the run took the sensor to be, where each value came from, and what the data showed.
+nlohmann::json sensor_json(const ResolvedSensor& r) {
+  const std::vector<double> table = elevation_table(r.sensor);
+  nlohmann::json found = {{"scans", r.found.scans},     {"returns", r.found.returns},
+                          {"rows", r.found.rows},       {"rows_from", r.found.rows_from},
+                          {"columns", r.found.columns}, {"azimuth_steps", r.found.azimuth_steps}};
+  if (r.found.azimuth_steps > 0) found["azimuth_step_deg"] = r.found.azimuth_step_deg;
+  return {{"rows", r.sensor.rows},
+          {"rows_source", r.rows_source},
+          {"columns", r.sensor.columns},
+          {"columns_source", r.columns_source},
+          {"elevations_deg", table},
+          {"elevation_source", r.elevation_source},
+          {"found", found},
+          {"warnings", r.warnings}};
+}
 
 nlohmann::json run_json(const RunRequest& request, const FrameSource& source, const RunState& state,
                         const SlamPipeline& pipeline, const RunSummary& summary, std::size_t first,
                         std::size_t end) {
   nlohmann::json stages = nlohmann::json::object();
   for (const auto& [name, stats] : state.stages) stages[name] = stats.json();
-  return {
+  nlohmann::json out = {
       {"complete", summary.complete},
       {"frames", summary.frames},
       {"frames_requested", end - first},
@@ -118,19 +169,24 @@ nlohmann::json run_json(const RunRequest& request, const FrameSource& source, co
       {"keyframes", pipeline.map().keyframe_count()},
       {"path_length_m", summary.path_length_m},
       {"peak_rss_mb", peak_rss_mb()},
+      {"sensor", sensor_json(state.sensor)},
   };
+  out.update(health_json(state.health));
+  return out;
 }
 
 /// run.json first says "complete": false; only the last write of a finished run replaces it.
 /// A run that dies or fails to write its results thus leaves a folder marked incomplete, and
 /// an unwritable folder is found before the frames are processed, not after.
 void mark_incomplete(const fs::path& dir, const RunRequest& request, const FrameSource& source,
-                     const SlamPipeline& pipeline, const RunSummary& summary, std::size_t first,
-                     std::size_t end) {
+                     const ResolvedSensor& sensor, const SlamPipeline& pipeline,
+                     const RunSummary& summary, std::size_t first, std::size_t end) {
   RunSummary started = summary;
   started.complete = false;
+  RunState nothing_yet;
+  nothing_yet.sensor = sensor;
   write_text(dir / "run.json",
-             run_json(request, source, RunState{}, pipeline, started, first, end).dump(2) + "\n");
+             run_json(request, source, nothing_yet, pipeline, started, first, end).dump(2) + "\n");
 }
 
 void write_outputs(const fs::path& dir, const Config& config, const RunRequest& request,
@@ -181,13 +237,17 @@ RunSummary run_slam(const Config& base_config, const RunRequest& request) {
   StagedFolder staged(request.out_dir, request.force, "run.json", UnfinishedFolder::kKeepIfNew);
   const fs::path dir(staged.dir());
 
+  RunState state;
+  state.sensor = resolve_sensor(config.sensor, source, first, end);
+  report_sensor(state.sensor, std::cerr);
+  config.sensor = state.sensor.sensor;
+  validate_config(config, request.input);
   const FrontEnd front_end(config);
   SlamPipeline pipeline(config);
-  RunState state;
   RunSummary summary;
   summary.out_dir = request.out_dir;
   summary.ground_method = config.ground.method;
-  mark_incomplete(dir, request, source, pipeline, summary, first, end);
+  mark_incomplete(dir, request, source, state.sensor, pipeline, summary, first, end);
 
   StopOnSignal stop;
   ProgressBar progress(request.quiet ? nullptr : &std::cerr, end - first);
@@ -211,6 +271,7 @@ RunSummary run_slam(const Config& base_config, const RunRequest& request) {
       state.degenerate += e.degenerate ? 1 : 0;
       state.skipped += e.skipped ? 1 : 0;
       state.mapped += e.mapped ? 1 : 0;
+      state.health.add(i, source.stamps()[i], e);
       state.trajectory.push_back({source.stamps()[i], e.pose});
       progress.update(state.trajectory.size());
     }
@@ -231,6 +292,10 @@ RunSummary run_slam(const Config& base_config, const RunRequest& request) {
   summary.degenerate_frames = state.degenerate;
   summary.skipped_frames = state.skipped;
   summary.complete = summary.frames == end - first;
+  summary.status = state.health.status();
+  summary.degradation = state.health.causes_text();
+  const std::string warning = health_warning(state.health);
+  if (!warning.empty()) std::cerr << warning << "\n";
   write_outputs(dir, config, request, source, state, pipeline, summary, first, end);
   if (summary.complete) {
     staged.commit();

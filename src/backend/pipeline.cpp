@@ -88,6 +88,7 @@ FrameEstimate SlamPipeline::process(const Features& input) {
   if (!is_finite(estimate.pose)) {  // never expected; a NaN must not reach the trajectory
     estimate.pose = last_pose_;
     estimate.skipped = true;
+    estimate.non_finite = true;
     correction_ = Eigen::Isometry3d::Identity();
     odom_pose_ = last_pose_;
     last_motion_ = Eigen::Isometry3d::Identity();

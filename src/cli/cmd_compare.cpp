@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -18,6 +19,7 @@ struct CompareArgs {
   double first_metres = 0.0, clock_offset = 0.0, max_gap = 0.0, max_drift_pct = 0.0;
   CLI::Option* options[5] = {};  // reference, align, first-metres, clock-offset, max-gap
   CLI::Option* max_drift = nullptr;
+  bool strict = false;  ///< exit 4 when a run is degraded or lost
   CompareRequest request;
 };
 
@@ -107,6 +109,7 @@ Action add_compare_command(CLI::App& app) {
   sub->add_flag("--quiet", r.quiet, "no progress bars");
   sub->add_option("--jobs", r.jobs, "methods run at once (threads; same results as 1)")
       ->check(CLI::PositiveNumber);
+  sub->add_flag("--strict", a->strict, "exit 4 when a run is degraded or lost (run.json status)");
   return [a, sub] {
     CompareRequest& req = a->request;
     if (req.reference.gps.empty() && req.reference.gt_poses.empty()) {
@@ -141,6 +144,10 @@ Action add_compare_command(CLI::App& app) {
       return exit_code::kInterrupted;
     }
     std::cout << outcome.summary;
+    const bool degraded = std::any_of(outcome.runs.begin(), outcome.runs.end(),
+                                      [](const MethodRun& m) { return m.status != "ok"; });
+    // A degraded run's drift is not a measurement of the method, so this comes first.
+    if (a->strict && degraded) return exit_code::kDegraded;
     return outcome.gate.passed() ? exit_code::kOk : exit_code::kRegression;
   };
 }

@@ -13,6 +13,7 @@ namespace {
 struct RunArgs {
   std::string config;
   std::string frames;
+  bool strict = false;  ///< exit 4 on a degraded or lost run
   RunRequest request;
 };
 
@@ -57,6 +58,8 @@ Action add_run_command(CLI::App& app) {
   sub->add_flag("--force", args->request.force, "replace an earlier run's results folder");
   sub->add_flag("--save-map", args->request.save_map, "also write map.pcd (voxel filtered)");
   sub->add_flag("--quiet", args->request.quiet, "no progress bar");
+  sub->add_flag("--strict", args->strict,
+                "exit 4 when the run is degraded or lost (run.json status)");
   return [args, &app] {
     RunRequest request = args->request;
     if (!args->frames.empty()) parse_frames(args->frames, request);
@@ -71,12 +74,13 @@ Action add_run_command(CLI::App& app) {
     char line[256];
     std::snprintf(line, sizeof line,
                   "lidar_slam run: %zu frames in %.1f s (%.1f frames/s), path %.2f m, "
-                  "%zu degenerate, %zu skipped, ground %s%s -> %s",
+                  "%zu degenerate, %zu skipped, status %s, ground %s%s -> %s",
                   s.frames, s.seconds, s.hz, s.path_length_m, s.degenerate_frames, s.skipped_frames,
-                  s.ground_method.c_str(), s.complete ? "" : " (INTERRUPTED, partial results)",
-                  s.out_dir.c_str());
+                  s.status.c_str(), s.ground_method.c_str(),
+                  s.complete ? "" : " (INTERRUPTED, partial results)", s.out_dir.c_str());
     std::cerr << line << "\n";
-    return s.complete ? exit_code::kOk : exit_code::kInterrupted;
+    if (!s.complete) return exit_code::kInterrupted;
+    return args->strict && s.status != "ok" ? exit_code::kDegraded : exit_code::kOk;
   };
 }
 

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <set>
@@ -66,6 +67,20 @@ class YamlWriter {
     field(key, value, doc);
   }
 
+  /// `auto` for the "not given" value (see YamlReader::auto_field).
+  template <class T>
+  void auto_field(const char* key, const T& value, const char* doc, double = 0, double = 0) {
+    bool is_auto = false;
+    if constexpr (std::is_same_v<T, int>) is_auto = value == 0;
+    if constexpr (std::is_same_v<T, double>) is_auto = std::isnan(value);
+    if constexpr (std::is_same_v<T, std::vector<double>>) is_auto = value.empty();
+    if (is_auto) {
+      pad() << key << ": auto  # " << doc << "\n";
+    } else {
+      field(key, value, doc);
+    }
+  }
+
   template <class S>
   void section(const char* key, S& sub, const char* doc) {
     pad() << key << ":  # " << doc << "\n";
@@ -121,8 +136,14 @@ KeyNotes filled_by_preset(const Config& config) {
 void validate_config(const Config& c, const std::string& name) {
   auto fail = [&](const std::string& message) { throw_input_error(name, -1, message); };
   const auto& s = c.sensor;
+  if (std::isnan(s.elevation_bottom_deg) != std::isnan(s.elevation_resolution_deg)) {
+    fail(
+        "sensor.elevation_bottom_deg and sensor.elevation_resolution_deg go together: give "
+        "both (a linear table) or neither (auto)");
+  }
   if (!s.elevation_table_deg.empty()) {
-    if (static_cast<int>(s.elevation_table_deg.size()) != s.rows) {
+    if (s.rows != SensorOptions::kAuto &&
+        static_cast<int>(s.elevation_table_deg.size()) != s.rows) {
       fail("sensor.elevation_table_deg has " + std::to_string(s.elevation_table_deg.size()) +
            " entries but sensor.rows is " + std::to_string(s.rows));
     }
@@ -137,7 +158,7 @@ void validate_config(const Config& c, const std::string& name) {
   if (!methods.count(c.ground.method)) {
     fail("ground.method '" + c.ground.method + "' is not one of lego, refined, gpf");
   }
-  if (c.ground.lego.ground_scan_index >= s.rows) {
+  if (s.rows != SensorOptions::kAuto && c.ground.lego.ground_scan_index >= s.rows) {
     fail("ground.lego.ground_scan_index must be below sensor.rows");
   }
   const std::set<std::string> losses{"none", "huber", "cauchy"};

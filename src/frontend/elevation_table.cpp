@@ -10,6 +10,7 @@ namespace lidar_slam {
 
 std::vector<double> elevation_table(const SensorOptions& sensor) {
   if (!sensor.elevation_table_deg.empty()) return sensor.elevation_table_deg;
+  if (std::isnan(sensor.elevation_bottom_deg) || sensor.rows < 1) return {};  // auto
   std::vector<double> table(static_cast<std::size_t>(sensor.rows));
   for (int row = 0; row < sensor.rows; ++row) {
     table[static_cast<std::size_t>(row)] =

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <optional>
 
+#include "lidar_slam/common/error.h"
 #include "lidar_slam/frontend/elevation_table.h"
 #include "lidar_slam/frontend/sweep_time.h"
 
@@ -85,6 +86,12 @@ void project_scan(const Scan& scan, const SensorOptions& sensor, RangeImage& ima
   image.time.assign(cells, nan);
   image.source_index.assign(cells, -1);
   image.row_elevation_deg = elevation_table(sensor);
+  if (sensor.columns < 1 || sensor.rows < 1 ||
+      image.row_elevation_deg.size() != static_cast<std::size_t>(sensor.rows)) {
+    // `auto` is resolved from the data before projection (sensor_model.h).
+    throw Error(ErrorKind::kInternal,
+                "project_scan: the sensor's rows, columns or elevations are still auto");
+  }
 
   const std::vector<Point>& points = scan.points;
   yaw.resize(points.size());

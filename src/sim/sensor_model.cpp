@@ -26,7 +26,7 @@ const std::vector<std::string>& sensor_model_names() {
   return names;
 }
 
-SensorModel make_sensor_model(const std::string& model, int columns) {
+SensorModel make_sensor_model(const std::string& model, int columns, double rate_hz) {
   SensorModel m;
   if (model == "vlp16") {
     m.name = "VLP-16";
@@ -46,6 +46,7 @@ SensorModel make_sensor_model(const std::string& model, int columns) {
   }
   m.columns = 1800;
   if (columns > 0) m.columns = columns;
+  if (rate_hz > 0.0) m.scan_period = 1.0 / rate_hz;
   return m;
 }
 

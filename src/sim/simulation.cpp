@@ -12,7 +12,8 @@ constexpr std::uint64_t kGpsStream = 0xF1E1D0ULL;
 
 Simulation::Simulation(const Scenario& scenario)
     : scenario_(scenario),
-      sensor_(make_sensor_model(scenario.sensor.model, scenario.sensor.columns)),
+      sensor_(
+          make_sensor_model(scenario.sensor.model, scenario.sensor.columns, scenario.sensor.rate)),
       mount_(extrinsic_transform(scenario.sensor.mount)),
       epoch0_(start_epoch(scenario)) {
   path_ = std::make_unique<Path>(scenario_.path);

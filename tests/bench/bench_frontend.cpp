@@ -180,7 +180,8 @@ BENCHMARK_CAPTURE(BM_FrontEndReused_HDL64, gpf, std::string("gpf"))->Unit(benchm
 
 /// A VLP-16 in a 20 x 12 m room with a few boxes, ray-cast in memory.
 struct Vlp16Room {
-  Config config;  // defaults are the VLP-16
+  Config config;
+  config.sensor = test::vlp16();
   Scan scan;
   Vlp16Room() {
     config.sensor.mount.z = 0.7;

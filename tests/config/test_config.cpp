@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <string>
 
@@ -22,7 +23,10 @@ Error parse_error(const std::string& yaml) {
 
 TEST(Config, EmptyTextGivesDefaults) {
   const Config c = parse_config("", "empty.yaml");
-  EXPECT_EQ(c.sensor.rows, 16);
+  // The beam layout is found in the data unless given.
+  EXPECT_EQ(c.sensor.rows, SensorOptions::kAuto);
+  EXPECT_EQ(c.sensor.columns, SensorOptions::kAuto);
+  EXPECT_TRUE(std::isnan(c.sensor.elevation_bottom_deg));
   EXPECT_EQ(c.ground.method, "refined");
   EXPECT_DOUBLE_EQ(c.ground.refined.angle_threshold_deg, 10.0);
   EXPECT_EQ(c.ground.refined.min_cluster_size, 100);
@@ -126,12 +130,25 @@ TEST(Config, ShippedConfigsLoad) {
   for (const char* name : {"vlp16", "hdl32e", "hdl64e_kitti"}) {
     const std::string path = std::string(LIDAR_SLAM_SOURCE_DIR) + "/configs/" + name + ".yaml";
     const Config c = load_config(path);
-    EXPECT_GT(c.sensor.rows, 0) << path;
     EXPECT_EQ(parse_config(dump_config(c), "dump").sensor.rows, c.sensor.rows);
+    EXPECT_EQ(parse_config(dump_config(c), "dump").sensor.columns, c.sensor.columns);
   }
   EXPECT_EQ(
       load_config(std::string(LIDAR_SLAM_SOURCE_DIR) + "/configs/hdl64e_kitti.yaml").sensor.rows,
       64);
+}
+
+TEST(Config, AutoRoundTripsAndLinearNeedsBothKeys) {
+  const Config c = parse_config("sensor:\n  rows: auto\n  columns: 1084\n", "t.yaml");
+  EXPECT_EQ(c.sensor.rows, SensorOptions::kAuto);
+  EXPECT_EQ(c.sensor.columns, 1084);
+  const std::string text = dump_config(c);
+  EXPECT_NE(text.find("rows: auto"), std::string::npos);
+  EXPECT_NE(text.find("elevation_table_deg: auto"), std::string::npos);
+  EXPECT_EQ(parse_config(text, "dump").sensor.columns, 1084);
+  EXPECT_EQ(dump_config(parse_config(text, "dump")), text);
+  const Error e = parse_error("sensor:\n  elevation_bottom_deg: -15.0\n");
+  EXPECT_NE(std::string(e.what()).find("go together"), std::string::npos) << e.what();
 }
 
 TEST(Config, MissingFileIsInputError) {

@@ -103,9 +103,21 @@ inline SyntheticScan simulate(const SensorOptions& sensor, const Scene& scene,
   return out;
 }
 
+/// A VLP-16 at 10 Hz given explicitly (the defaults are `auto`): 16 x 1800, -15 deg + 2 deg
+/// steps.
+inline SensorOptions vlp16() {
+  SensorOptions sensor;
+  sensor.name = "VLP-16";
+  sensor.rows = 16;
+  sensor.columns = 1800;
+  sensor.elevation_bottom_deg = -15.0;
+  sensor.elevation_resolution_deg = 2.0;
+  return sensor;
+}
+
 /// A VLP-16 on a mast: 0.7 m above the floor of the vehicle frame.
 inline SensorOptions vlp16_on_mast(double pitch_deg = 0.0) {
-  SensorOptions sensor;  // defaults: VLP-16, 16 x 1800, -15 deg + 2 deg steps
+  SensorOptions sensor = vlp16();
   sensor.mount.z = 0.7;
   sensor.mount.pitch_deg = pitch_deg;
   return sensor;

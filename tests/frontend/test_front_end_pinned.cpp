@@ -95,7 +95,8 @@ void check(const Config& config, const Scan& scan, const Scan& previous,
 }
 
 TEST(FrontEndPinned, Vlp16Room) {
-  Config config;  // the VLP-16 defaults
+  Config config;
+  config.sensor = test::vlp16();
   config.sensor.mount.z = 0.7;
   config.ground.gpf.sensor_height = 0.7;
   const Scan scan = test::simulate(config.sensor, test::room_scene()).scan;

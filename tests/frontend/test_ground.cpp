@@ -45,7 +45,7 @@ GroundLabels run(const std::string& method, const SensorOptions& sensor, const R
 }
 
 TEST(GroundFactory, NamesAndUnknownMethod) {
-  const SensorOptions sensor;
+  const SensorOptions sensor = test::vlp16();
   const GroundOptions ground;
   for (const std::string name : {"lego", "refined", "gpf"}) {
     EXPECT_EQ(make_ground_extractor(name, ground, sensor)->name(), name);
@@ -237,7 +237,7 @@ TEST(Ground, RefinedStopsAtTheFootOfCorridorWalls) {
 
 TEST(Ground, LegoOverwriteQuirkResetsLowerCellOfAnIncompletePair) {
   // Three rows in one column: rows 0 and 1 on the floor, row 2 empty.
-  SensorOptions sensor;
+  SensorOptions sensor = test::vlp16();
   RangeImage image;
   image.rows = 3;
   image.cols = 1;
@@ -261,7 +261,7 @@ TEST(Ground, LegoMountAngleShiftsTheThreshold) {
   image.point = {{5.F, 0.F, 0.F}, {6.F, 0.F, static_cast<float>(std::tan(15.0 * M_PI / 180))}};
   GroundOptions ground;
   ground.lego.ground_scan_index = 1;
-  const SensorOptions sensor;
+  const SensorOptions sensor = test::vlp16();
   EXPECT_EQ(make_ground_extractor("lego", ground, sensor)->extract(image).cells[0],
             GroundLabel::kNonGround);
   ground.lego.sensor_mount_angle_deg = 6.0;

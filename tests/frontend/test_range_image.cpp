@@ -25,7 +25,7 @@ TEST(AzimuthColumn, ForwardInTheCentreGrowingCounterClockwise) {
 }
 
 TEST(ElevationTable, LinearModelAndNearestRow) {
-  SensorOptions sensor;  // VLP-16: -15 .. +15 in 2 deg steps
+  SensorOptions sensor = test::vlp16();  // VLP-16: -15 .. +15 in 2 deg steps
   const auto table = elevation_table(sensor);
   ASSERT_EQ(table.size(), 16U);
   EXPECT_DOUBLE_EQ(table.front(), -15.0);
@@ -40,7 +40,7 @@ TEST(ElevationTable, LinearModelAndNearestRow) {
 }
 
 TEST(ElevationTable, ExplicitTableWins) {
-  SensorOptions sensor;
+  SensorOptions sensor = test::vlp16();
   sensor.rows = 3;
   sensor.elevation_table_deg = {-10.0, -2.0, 0.0};
   const auto table = elevation_table(sensor);
@@ -58,7 +58,7 @@ int reference_row(const std::vector<double>& table, float z, float horizontal) {
 
 TEST(ElevationRows, SameRowAsNearestRowOfTheAtan2Elevation) {
   const std::vector<std::vector<double>> tables = {
-      elevation_table(SensorOptions{}),            // VLP-16, linear
+      elevation_table(test::vlp16()),              // VLP-16, linear
       {-24.9, -16.0, -8.2, -1.9, -0.5, 1.0, 2.0},  // uneven spacing
       {-10.0, -2.0, 0.0},
       {5.0},                // one row
@@ -179,7 +179,7 @@ TEST(RowsFromScanOrder, StrayPointsAfterTheLastWrapAreDropped) {
 }
 
 TEST(ProjectScan, RingRowsAzimuthColumnsRangeLimitsAndMount) {
-  SensorOptions sensor;
+  SensorOptions sensor = test::vlp16();
   sensor.min_range = 1.0;
   sensor.max_range = 50.0;
   sensor.mount.z = 2.0;
@@ -213,7 +213,7 @@ TEST(ProjectScan, RingRowsAzimuthColumnsRangeLimitsAndMount) {
 }
 
 TEST(SweepFraction, ClockwiseFromBehindByDefault) {
-  const SweepGeometry sweep = SweepGeometry::from(SensorOptions{});  // Velodyne, start behind
+  const SweepGeometry sweep = SweepGeometry::from(test::vlp16());  // Velodyne, start behind
   const float pi = static_cast<float>(M_PI);
   EXPECT_NEAR(sweep_fraction(pi - 1e-4F, sweep), 0.0, 1e-4);   // just after the start
   EXPECT_NEAR(sweep_fraction(0.5F * pi, sweep), 0.25, 1e-6);   // left
@@ -228,7 +228,7 @@ TEST(SweepFraction, ClockwiseFromBehindByDefault) {
 }
 
 TEST(SweepFraction, CounterClockwiseAndAnyStart) {
-  SensorOptions sensor;
+  SensorOptions sensor = test::vlp16();
   sensor.spin = "counter_clockwise";
   sensor.sweep_start_deg = 90.0;  // starts on the left
   const SweepGeometry sweep = SweepGeometry::from(sensor);
@@ -240,7 +240,7 @@ TEST(SweepFraction, CounterClockwiseAndAnyStart) {
 }
 
 TEST(ProjectScan, CloudWithoutTimeGetsItFromTheAzimuth) {
-  SensorOptions sensor;  // clockwise from behind, 0.1 s sweeps
+  SensorOptions sensor = test::vlp16();  // clockwise from behind, 0.1 s sweeps
   Scan scan;
   scan.has_ring = true;
   scan.points = {{10.F, 0.F, 0.F, 0.F, std::nanf(""), 3},    // forward: half way
@@ -255,7 +255,7 @@ TEST(ProjectScan, CloudWithoutTimeGetsItFromTheAzimuth) {
 }
 
 TEST(ProjectScan, LaterReturnWinsASharedCell) {
-  SensorOptions sensor;
+  SensorOptions sensor = test::vlp16();
   Scan scan;
   scan.has_ring = true;
   scan.points = {{10.F, 0.F, 0.F, 0.F, 0.F, 2}, {12.F, 0.F, 0.F, 0.F, 0.F, 2}};

@@ -127,6 +127,7 @@ TEST(VoxelFilter, CentroidPerVoxelInIndexOrder) {
 
 TEST(Features, FloorAndBoxSceneFollowsLoamRules) {
   Config config;
+  config.sensor = test::vlp16();
   config.sensor.mount.z = 0.7;
   test::Scene scene;
   scene.boxes.push_back({{6.F, -1.F, 0.F}, {8.F, 1.F, 2.F}});

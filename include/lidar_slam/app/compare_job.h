@@ -37,6 +37,7 @@ struct MethodRun {
   std::string method;
   double hz = 0.0;
   std::size_t frames = 0;
+  std::string status = "ok";  ///< the run's health (RunSummary::status)
   EvalResult result;
 };
 

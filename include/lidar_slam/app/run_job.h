@@ -31,7 +31,9 @@ struct RunSummary {
   double path_length_m = 0.0;
   std::size_t degenerate_frames = 0;
   std::size_t skipped_frames = 0;
-  bool complete = false;  ///< false when interrupted
+  bool complete = false;      ///< false when interrupted
+  std::string status = "ok";  ///< "ok" or "degraded" (backend/track_health.h)
+  std::string degradation;    ///< the degraded frames' causes with counts, "none" when none
   Trajectory trajectory;
 };
 

@@ -20,6 +20,7 @@ struct FrameEstimate {
   bool mapped = false;      ///< scan-to-map ran this frame
   bool degenerate = false;  ///< weak directions were projected out
   bool skipped = false;     ///< a registration kept its prior (too few features, bad solve)
+  bool non_finite = false;  ///< the estimate was not finite: the last pose was kept
   double odometry_ms = 0.0;
   double mapping_ms = 0.0;
 };

@@ -52,6 +52,7 @@ constexpr int kOk = 0;
 constexpr int kInternal = 1;
 constexpr int kBadInput = 2;
 constexpr int kRegression = 3;
+constexpr int kDegraded = 4;  // --strict: a run degraded or lost (run.json status)
 constexpr int kInterrupted = 130;
 }  // namespace exit_code
 

@@ -1,4 +1,5 @@
 #pragma once
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -34,14 +35,17 @@ void visit(V& v, LeverArmOptions& o) {
   v.field("z", o.z, "metres");
 }
 
-/// The spinning LiDAR and how it sits on the vehicle. Defaults: Velodyne VLP-16.
+/// The spinning LiDAR and how it sits on the vehicle. The beam layout defaults to `auto`:
+/// taken from the first scans (frontend/sensor_model.h), so an unknown sensor needs no table.
 struct SensorOptions {
-  std::string name = "VLP-16";
-  int rows = 16;       ///< beams = range-image rows (0 = lowest beam)
-  int columns = 1800;  ///< azimuth bins = range-image columns
-  /// Vertical angles, either linear (bottom + resolution) or an explicit table.
-  double elevation_bottom_deg = -15.0;    ///< elevation of row 0
-  double elevation_resolution_deg = 2.0;  ///< spacing between rows
+  static constexpr int kAuto = 0;  ///< rows / columns: from the data
+  std::string name = "LiDAR";
+  int rows = kAuto;     ///< beams = range-image rows (0 = lowest beam); kAuto = from the data
+  int columns = kAuto;  ///< azimuth bins = range-image columns; kAuto = firings per turn found
+  /// Vertical angles: an explicit table, else linear (bottom + resolution, both given), else
+  /// (both NaN = `auto`) the beam elevations found in the data.
+  double elevation_bottom_deg = std::numeric_limits<double>::quiet_NaN();      ///< row 0
+  double elevation_resolution_deg = std::numeric_limits<double>::quiet_NaN();  ///< row spacing
   /// Explicit per-row elevations (degrees, row 0 first); when non-empty it overrides the
   /// linear model and must have `rows` entries in increasing order.
   std::vector<double> elevation_table_deg;
@@ -64,14 +68,15 @@ struct SensorOptions {
 template <class V>
 void visit(V& v, SensorOptions& o) {
   v.field("name", o.name, "free text shown in reports");
-  v.field("rows", o.rows, "beams = range-image rows", 1.0, 512.0);
-  v.field("columns", o.columns, "azimuth bins = range-image columns", 16.0, 16384.0);
-  v.field("elevation_bottom_deg", o.elevation_bottom_deg, "elevation of the lowest beam", -90.0,
-          90.0);
-  v.field("elevation_resolution_deg", o.elevation_resolution_deg, "spacing between beams", 0.01,
-          45.0);
-  v.field("elevation_table_deg", o.elevation_table_deg,
-          "explicit per-row elevations, lowest first; overrides bottom + resolution");
+  v.auto_field("rows", o.rows, "beams = range-image rows, auto = from the data", 1.0, 512.0);
+  v.auto_field("columns", o.columns, "azimuth bins a turn, auto = the data's azimuth step", 16.0,
+               16384.0);
+  v.auto_field("elevation_bottom_deg", o.elevation_bottom_deg,
+               "elevation of the lowest beam, auto = from the data", -90.0, 90.0);
+  v.auto_field("elevation_resolution_deg", o.elevation_resolution_deg,
+               "spacing between beams, auto = from the data", 0.01, 45.0);
+  v.auto_field("elevation_table_deg", o.elevation_table_deg,
+               "explicit per-row elevations, lowest first; overrides bottom + resolution");
   v.field("min_range", o.min_range, "metres", 0.0, 1000.0);
   v.field("max_range", o.max_range, "metres", 0.1, 10000.0);
   v.field("scan_period", o.scan_period, "seconds per sweep", 0.001, 10.0);

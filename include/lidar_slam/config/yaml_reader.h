@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -60,6 +61,22 @@ class YamlReader {
         fail(node, msg.str());
       }
     }
+  }
+
+  /// A field that may also be `auto`, stored as the type's "not given" value: 0 for a count,
+  /// NaN for a number, an empty list.
+  template <class T>
+  void auto_field(const char* key, T& value, const char* doc, double min = -1e300,
+                  double max = 1e300) {
+    const YAML::Node node = map_[key];
+    if (node && node.IsScalar() && node.Scalar() == "auto") {
+      seen_.insert(key);
+      if constexpr (std::is_same_v<T, int>) value = 0;
+      if constexpr (std::is_same_v<T, double>) value = std::numeric_limits<double>::quiet_NaN();
+      if constexpr (std::is_same_v<T, std::vector<double>>) value.clear();
+      return;
+    }
+    field(key, value, doc, min, max);
   }
 
   void choice(const char* key, std::string& value, const char* doc,

@@ -12,6 +12,7 @@ namespace lidar_slam::sim {
 struct SensorSpec {
   std::string model = "vlp16";  ///< vlp16 | hdl32e | hdl64e
   int columns = 0;              ///< firings per revolution; 0 = the model's own
+  double rate = 0.0;            ///< revolutions per second (Hz); 0 = the model's own (10 Hz)
   double noise_sigma = 0.02;    ///< metres, Gaussian range noise
   double dropout = 0.0;         ///< probability that a return is lost
   /// Metres. A return from a foliage crown or bush (a vegetation sphere) comes from up to this
@@ -31,6 +32,7 @@ template <class V>
 void visit(V& v, SensorSpec& o) {
   v.choice("model", o.model, "vlp16 | hdl32e | hdl64e", {"vlp16", "hdl32e", "hdl64e"});
   v.field("columns", o.columns, "firings per revolution, 0 = model default", 0.0, 16384.0);
+  v.field("rate", o.rate, "revolutions per second (Hz), 0 = model default", 0.0, 100.0);
   v.field("noise_sigma", o.noise_sigma, "metres, range noise", 0.0, 10.0);
   v.field("dropout", o.dropout, "probability a return is lost", 0.0, 1.0);
   v.field("foliage_depth", o.foliage_depth, "metres, beam penetration into crowns/bushes", 0.0,

@@ -18,9 +18,9 @@ struct SensorModel {
   int rows() const { return static_cast<int>(elevations_deg.size()); }
 };
 
-/// vlp16 | hdl32e | hdl64e. `columns` > 0 overrides the model's firings per revolution.
-/// Throws an input Error for an unknown name.
-SensorModel make_sensor_model(const std::string& model, int columns = 0);
+/// vlp16 | hdl32e | hdl64e. `columns` > 0 overrides the model's firings per revolution,
+/// `rate_hz` > 0 its 10 revolutions a second. Throws an input Error for an unknown name.
+SensorModel make_sensor_model(const std::string& model, int columns = 0, double rate_hz = 0.0);
 
 /// The names make_sensor_model accepts.
 const std::vector<std::string>& sensor_model_names();
