@@ -9,9 +9,9 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const lidar_slam::Scenario scenario = lidar_slam::parse_scenario(text, "fuzz.yaml");
+    const lidar_slam::sim::Scenario scenario = lidar_slam::sim::parse_scenario(text, "fuzz.yaml");
     // A scenario that loads must survive its own dump (the documented round trip).
-    lidar_slam::parse_scenario(lidar_slam::dump_scenario(scenario), "dump.yaml");
+    lidar_slam::sim::parse_scenario(lidar_slam::sim::dump_scenario(scenario), "dump.yaml");
   } catch (const lidar_slam::Error&) {
   }
   return 0;
