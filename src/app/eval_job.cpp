@@ -7,6 +7,7 @@
 
 #include "lidar_slam/common/atomic_file.h"
 #include "lidar_slam/common/error.h"
+#include "lidar_slam/eval/drift_table.h"
 #include "lidar_slam/eval/result_json.h"
 #include "lidar_slam/io/gps_log.h"
 #include "lidar_slam/io/kitti_calib.h"
@@ -86,6 +87,7 @@ void apply_eval_overrides(Config& config, const EvalOverrides& o) {
   if (o.reference) e.reference = *o.reference;
   if (o.align) e.align = *o.align;
   if (o.first_metres) e.first_metres = *o.first_metres;
+  if (o.start_attitude) e.start_attitude = *o.start_attitude;
   if (o.clock_offset_s) e.clock_offset_s = *o.clock_offset_s;
   if (o.max_gap_s) e.max_gap_s = *o.max_gap_s;
   if (o.rpe_delta_m) e.rpe_delta_m = *o.rpe_delta_m;
@@ -94,6 +96,7 @@ void apply_eval_overrides(Config& config, const EvalOverrides& o) {
   }
   parse_align_mode(e.align, true);  // throws on an unknown name
   if (!(e.first_metres > 0.0)) throw_usage_error("--first-metres must be > 0");
+  if (!e.start_attitude.empty()) parse_given_attitude(e.start_attitude);  // throws when malformed
   if (!(e.rpe_delta_m > 0.0)) throw_usage_error("--rpe-delta must be > 0");
   if (!(e.max_gap_s >= 0.0)) throw_usage_error("--max-gap must be >= 0");
   if (!std::isfinite(e.clock_offset_s)) throw_usage_error("--clock-offset must be finite");
@@ -105,6 +108,11 @@ EvalSettings eval_settings(const Config& config) {
   s.association.max_gap_s = config.eval.max_gap_s;
   s.align = config.eval.align;
   s.first_metres.metres = config.eval.first_metres;
+  s.start_attitude.min_window_m = config.eval.first_metres;
+  s.start_attitude.max_window_m = config.eval.start_window_max_m;
+  if (!config.eval.start_attitude.empty()) {
+    s.given_attitude = parse_given_attitude(config.eval.start_attitude);
+  }
   s.rpe_delta_m = config.eval.rpe_delta_m;
   s.antenna_in_body = antenna(config);
   return s;
@@ -146,14 +154,17 @@ Reference load_reference(const Config& config, const ReferenceRequest& request,
 std::string summarize(const std::string& method, const EvalResult& r) {
   std::ostringstream out;
   out << method << ": distance " << fixed(r.drift.distance_m, 2) << " m, final drift "
-      << fixed(r.drift.final_drift_m, 3) << " m (" << fixed(r.drift.drift_pct, 3)
-      << " %), horizontal " << fixed(r.drift.horizontal_drift_m, 3) << " m, vertical "
+      << with_uncertainty(r.drift.final_drift_m, r.drift_uncertainty.sigma_m, 3) << " m ("
+      << with_uncertainty(r.drift.drift_pct, r.drift_uncertainty.sigma_pct, 3) << " %), horizontal "
+      << fixed(r.drift.horizontal_drift_m, 3) << " m, vertical "
       << fixed(r.drift.vertical_drift_m, 3) << " m, ATE RMSE " << fixed(r.ate.rmse_m, 3) << " m\n";
   out << "  reference " << r.reference_kind << " (" << r.reference_file << "); " << r.frames.size()
       << " of " << r.trajectory_frames << " frames matched";
   for (const auto& [reason, count] : r.association.reasons) out << ", " << count << " " << reason;
   out << "\n  alignment " << align_mode_name(r.alignment.mode) << ": " << r.alignment.detail
       << "\n";
+  if (r.start_attitude)
+    out << "  start attitude: " << start_attitude_text(*r.start_attitude) << "\n";
   if (!r.reference_body_note.empty()) out << "  body: " << r.reference_body_note << "\n";
   out << "  " << r.accuracy_note << "\n";
   if (!r.kitti.note.empty()) out << "  KITTI segments: " << r.kitti.note << "\n";

@@ -20,6 +20,8 @@ struct CompareArgs {
   CLI::Option* options[5] = {};  // reference, align, first-metres, clock-offset, max-gap
   CLI::Option* max_drift = nullptr;
   bool strict = false;  ///< exit 4 when a run is degraded or lost
+  std::string attitude;
+  CLI::Option* start_attitude = nullptr;
   CompareRequest request;
 };
 
@@ -92,10 +94,15 @@ Action add_compare_command(CLI::App& app) {
   sub->add_option("--frames", a->frames, "A:B, frames A to B-1 of the sequence");
   a->options[0] = sub->add_option("--reference", a->reference, "OXTS: ins (velocities) | gps")
                       ->check(CLI::IsMember({"ins", "gps"}));
-  a->options[1] = sub->add_option("--align", a->align, "auto | origin | first-metres | se3 | sim3")
-                      ->check(CLI::IsMember({"auto", "origin", "first-metres", "se3", "sim3"}));
+  a->options[1] = sub->add_option("--align", a->align,
+                                  "auto | origin | start-attitude | first-metres | se3 | sim3")
+                      ->check(CLI::IsMember(
+                          {"auto", "origin", "start-attitude", "first-metres", "se3", "sim3"}));
   a->options[2] = sub->add_option("--first-metres", a->first_metres,
                                   "path length fitted by first-metres alignment (m)");
+  a->start_attitude = sub->add_option(
+      "--start-attitude", a->attitude,
+      "roll,pitch[,yaw] of the vehicle at the start (deg), for a position-only reference");
   a->options[3] =
       sub->add_option("--clock-offset", a->clock_offset, "added to trajectory times (s)");
   a->options[4] =
@@ -122,6 +129,7 @@ Action add_compare_command(CLI::App& app) {
     if (*a->options[0]) o.reference = a->reference;
     if (*a->options[1]) o.align = a->align;
     if (*a->options[2]) o.first_metres = a->first_metres;
+    if (*a->start_attitude) o.start_attitude = a->attitude;
     if (*a->options[3]) o.clock_offset_s = a->clock_offset;
     if (*a->options[4]) o.max_gap_s = a->max_gap;
     apply_eval_overrides(config, o);

@@ -174,9 +174,11 @@ void validate_config(const Config& c, const std::string& name) {
       fail(std::string(key) + ".solver '" + solver + "' is not one of ceres, normal_equations");
     }
   }
-  const std::set<std::string> aligns{"auto", "origin", "first-metres", "se3", "sim3"};
+  const std::set<std::string> aligns{"auto",         "origin", "start-attitude",
+                                     "first-metres", "se3",    "sim3"};
   if (!aligns.count(c.eval.align)) {
-    fail("eval.align '" + c.eval.align + "' is not one of auto, origin, first-metres, se3, sim3");
+    fail("eval.align '" + c.eval.align +
+         "' is not one of auto, origin, start-attitude, first-metres, se3, sim3");
   }
   if (c.eval.reference != "ins" && c.eval.reference != "gps") {
     fail("eval.reference '" + c.eval.reference + "' is not one of ins, gps");

@@ -42,19 +42,23 @@ std::string metres(double m) {
 
 AlignMode parse_align_mode(const std::string& name, bool reference_has_orientation) {
   if (name == "auto") {
-    return reference_has_orientation ? AlignMode::kOrigin : AlignMode::kFirstMetres;
+    return reference_has_orientation ? AlignMode::kOrigin : AlignMode::kStartAttitude;
   }
   if (name == "origin") return AlignMode::kOrigin;
+  if (name == "start-attitude") return AlignMode::kStartAttitude;
   if (name == "first-metres") return AlignMode::kFirstMetres;
   if (name == "se3") return AlignMode::kSe3;
   if (name == "sim3") return AlignMode::kSim3;
-  throw_usage_error("alignment '" + name + "' is not one of auto, origin, first-metres, se3, sim3");
+  throw_usage_error("alignment '" + name +
+                    "' is not one of auto, origin, start-attitude, first-metres, se3, sim3");
 }
 
 const char* align_mode_name(AlignMode mode) {
   switch (mode) {
     case AlignMode::kOrigin:
       return "origin";
+    case AlignMode::kStartAttitude:
+      return "start-attitude";
     case AlignMode::kFirstMetres:
       return "first-metres";
     case AlignMode::kSe3:

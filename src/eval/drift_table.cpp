@@ -19,8 +19,8 @@ std::string hz_text(double hz) { return hz >= 0.0 ? fixed(hz, 1) : "-"; }
 std::vector<std::string> cells(const DriftRow& r, bool with_hz) {
   std::vector<std::string> c{r.method,
                              fixed(r.distance_m, 3),
-                             fixed(r.drift_m, 3),
-                             fixed(r.drift_pct, 3),
+                             with_uncertainty(r.drift_m, r.drift_sigma_m, 3),
+                             with_uncertainty(r.drift_pct, r.drift_sigma_pct, 3),
                              fixed(r.horizontal_m, 3),
                              fixed(r.vertical_m, 3),
                              fixed(r.ate_rmse_m, 3)};
@@ -37,7 +37,25 @@ std::vector<std::string> headers(bool with_hz) {
   return h;
 }
 
+std::string angle_text(const char* name, const AttitudeAngle& a, bool estimated) {
+  std::string text =
+      std::string(name) + " " + with_uncertainty(a.deg, estimated ? a.sigma_deg : -1.0, 3);
+  if (!a.observable) text += " (unobservable)";
+  return text;
+}
+
 }  // namespace
+
+std::string with_uncertainty(double value, double sigma, int digits) {
+  return sigma >= 0.0 ? fixed(value, digits) + " \u00b1 " + fixed(sigma, digits)
+                      : fixed(value, digits);
+}
+
+std::string start_attitude_text(const StartAttitude& a) {
+  const bool estimated = a.source != "given" && a.source != "reference";
+  return angle_text("roll", a.roll, estimated) + ", " + angle_text("pitch", a.pitch, estimated) +
+         ", " + angle_text("yaw", a.yaw, estimated) + " deg (" + a.source + ")";
+}
 
 DriftRow make_drift_row(const std::string& method, const EvalResult& result, double hz) {
   DriftRow row;
@@ -45,6 +63,8 @@ DriftRow make_drift_row(const std::string& method, const EvalResult& result, dou
   row.distance_m = result.drift.distance_m;
   row.drift_m = result.drift.final_drift_m;
   row.drift_pct = result.drift.drift_pct;
+  row.drift_sigma_m = result.drift_uncertainty.sigma_m;
+  row.drift_sigma_pct = result.drift_uncertainty.sigma_pct;
   row.horizontal_m = result.drift.horizontal_drift_m;
   row.vertical_m = result.drift.vertical_drift_m;
   row.ate_rmse_m = result.ate.rmse_m;
@@ -72,12 +92,16 @@ std::string drift_table_markdown(const std::vector<DriftRow>& rows, bool with_hz
 
 std::string drift_table_csv(const std::vector<DriftRow>& rows, bool with_hz) {
   std::ostringstream out;
-  out << "method,distance_m,drift_m,drift_pct,horizontal_m,vertical_m,ate_rmse_m,"
+  out << "method,distance_m,drift_m,drift_m_uncertainty,drift_pct,drift_pct_uncertainty,"
+         "horizontal_m,vertical_m,ate_rmse_m,"
       << (with_hz ? "hz," : "") << "frames_matched,frames\n";
+  const auto sigma = [](double s) { return s >= 0.0 ? fixed(s, 3) : std::string(); };
   for (const DriftRow& r : rows) {
-    auto c = cells(r, with_hz);
-    c.pop_back();
-    for (const auto& cell : c) out << cell << ",";
+    out << r.method << "," << fixed(r.distance_m, 3) << "," << fixed(r.drift_m, 3) << ","
+        << sigma(r.drift_sigma_m) << "," << fixed(r.drift_pct, 3) << "," << sigma(r.drift_sigma_pct)
+        << "," << fixed(r.horizontal_m, 3) << "," << fixed(r.vertical_m, 3) << ","
+        << fixed(r.ate_rmse_m, 3) << ",";
+    if (with_hz) out << hz_text(r.hz) << ",";
     out << r.matched << "," << r.frames << "\n";
   }
   return out.str();
@@ -90,7 +114,11 @@ std::string drift_table_json(const std::vector<DriftRow>& rows, bool with_hz) {
     row["method"] = r.method;
     row["distance_m"] = r.distance_m;
     row["drift_m"] = r.drift_m;
+    row["drift_m_uncertainty"] =
+        r.drift_sigma_m >= 0.0 ? nlohmann::ordered_json(r.drift_sigma_m) : nullptr;
     row["drift_pct"] = r.drift_pct;
+    row["drift_pct_uncertainty"] =
+        r.drift_sigma_pct >= 0.0 ? nlohmann::ordered_json(r.drift_sigma_pct) : nullptr;
     row["horizontal_m"] = r.horizontal_m;
     row["vertical_m"] = r.vertical_m;
     row["ate_rmse_m"] = r.ate_rmse_m;

@@ -16,17 +16,50 @@ ReferenceAccuracy accuracy_of(const ReferenceSample& s) {
   return a;
 }
 
+std::vector<AttitudeFix> attitude_fixes(const std::vector<MatchedFrame>& matched,
+                                        const std::vector<Eigen::Vector3d>& est,
+                                        const std::vector<Eigen::Vector3d>& ref) {
+  std::vector<AttitudeFix> fixes;
+  for (std::size_t k = 0; k < matched.size(); ++k) {
+    fixes.push_back({est[k], ref[k], matched[k].reference.accuracy_m});
+  }
+  return fixes;
+}
+
+/// The start pinned on the first fix, the rotation from the start attitude.
+Alignment align_start(const StartAttitude& start, const Eigen::Vector3d& est0,
+                      const Eigen::Vector3d& ref0) {
+  Alignment a;
+  a.mode = AlignMode::kStartAttitude;
+  a.rotation = start.rotation;
+  a.translation = ref0 - start.rotation * est0;
+  a.frames_used = start.window_frames;
+  a.detail = "first fix pinned; " + start.detail;
+  return a;
+}
+
 Alignment fit(const std::vector<MatchedFrame>& matched, const std::vector<Eigen::Vector3d>& est,
-              const std::vector<Eigen::Vector3d>& ref, AlignMode mode, bool oriented,
-              const EvalSettings& settings) {
+              const std::vector<Eigen::Vector3d>& ref, AlignMode mode, const Reference& reference,
+              const EvalSettings& settings, std::optional<StartAttitude>& start) {
   switch (mode) {
-    case AlignMode::kOrigin:
-      if (!oriented) {
+    case AlignMode::kOrigin: {
+      if (!reference.has_orientation) {
         throw_usage_error(
             "--align origin needs a reference with orientation (OXTS or poses); this one has "
-            "positions only: use first-metres, se3 or sim3");
+            "positions only: use start-attitude, first-metres, se3 or sim3");
       }
+      start = reference_start_attitude(matched.front().reference.pose().rotation(), reference.kind);
       return align_origin(matched.front().estimate, matched.front().reference.pose());
+    }
+    case AlignMode::kStartAttitude: {
+      const auto fixes = attitude_fixes(matched, est, ref);
+      const Eigen::Matrix3d first = matched.front().estimate.rotation();
+      start = settings.given_attitude
+                  ? given_start_attitude(*settings.given_attitude, fixes, first,
+                                         settings.start_attitude)
+                  : estimate_start_attitude(fixes, first, settings.start_attitude);
+      return align_start(*start, est.front(), ref.front());
+    }
     case AlignMode::kFirstMetres:
       return align_first_metres(est, ref, settings.first_metres);
     case AlignMode::kSe3:
@@ -35,6 +68,44 @@ Alignment fit(const std::vector<MatchedFrame>& matched, const std::vector<Eigen:
       return align_umeyama(est, ref, true);
   }
   throw Error(ErrorKind::kInternal, "unknown alignment mode");
+}
+
+void check_given_attitude(const EvalSettings& settings, AlignMode mode, bool oriented) {
+  if (!settings.given_attitude) return;
+  if (oriented) {
+    throw_usage_error(
+        "--start-attitude is for position-only references (NMEA, CSV, OXTS --reference gps): "
+        "this reference has its own orientation, which is used");
+  }
+  if (mode != AlignMode::kStartAttitude) {
+    throw_usage_error("--start-attitude needs --align auto or start-attitude");
+  }
+}
+
+DriftUncertainty uncertainty_of(const EvalResult& r, const ReferenceSample& first,
+                                const ReferenceSample& last, const StartAttitudeOptions& o) {
+  const Eigen::Vector3d start_to_end =
+      r.frames.back().estimate.translation() - r.frames.front().estimate.translation();
+  const Eigen::Vector3d drift =
+      r.frames.back().estimate.translation() - r.frames.back().reference.translation();
+  if (r.alignment.mode == AlignMode::kStartAttitude) {
+    return drift_uncertainty(*r.start_attitude, start_to_end, drift, fix_noise(last.accuracy_m, o),
+                             r.drift.distance_m);
+  }
+  if (r.alignment.mode == AlignMode::kOrigin) {
+    if (!first.has_fix) {
+      return drift_uncertainty_fixed(Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero(), drift,
+                                     r.drift.distance_m);
+    }
+    if (first.accuracy_m > 0.0 && last.accuracy_m > 0.0) {
+      return drift_uncertainty_fixed(fix_noise(first.accuracy_m, o), fix_noise(last.accuracy_m, o),
+                                     drift, r.drift.distance_m);
+    }
+  }
+  DriftUncertainty u;
+  u.note = std::string("not propagated for ") + align_mode_name(r.alignment.mode) + " alignment" +
+           (r.alignment.mode == AlignMode::kOrigin ? " without stated accuracy" : "");
+  return u;
 }
 
 void describe_accuracy(EvalResult& r) {
@@ -98,7 +169,8 @@ EvalResult evaluate(const Trajectory& trajectory, const Reference& reference,
     ref.push_back(m.reference.position);
   }
   const AlignMode mode = parse_align_mode(settings.align, reference.has_orientation);
-  r.alignment = fit(matched, est, ref, mode, reference.has_orientation, settings);
+  check_given_attitude(settings, mode, reference.has_orientation);
+  r.alignment = fit(matched, est, ref, mode, reference, settings, r.start_attitude);
 
   const std::vector<double> distance = cumulative_distance(ref);
   for (std::size_t k = 0; k < matched.size(); ++k) {
@@ -119,6 +191,8 @@ EvalResult evaluate(const Trajectory& trajectory, const Reference& reference,
   r.accuracy_start = accuracy_of(matched.front().reference);
   r.accuracy_end = accuracy_of(matched.back().reference);
   describe_accuracy(r);
+  r.drift_uncertainty = uncertainty_of(r, matched.front().reference, matched.back().reference,
+                                       settings.start_attitude);
   return r;
 }
 

@@ -20,13 +20,40 @@ nlohmann::ordered_json matrix_json(const Eigen::Matrix3d& m) {
   return rows;
 }
 
+nlohmann::ordered_json sigma_json(double sigma) {
+  return sigma >= 0.0 ? nlohmann::ordered_json(sigma) : nlohmann::ordered_json(nullptr);
+}
+
+nlohmann::ordered_json angle_json(const AttitudeAngle& a) {
+  return {{"deg", a.deg}, {"sigma_deg", a.sigma_deg}, {"observable", a.observable}};
+}
+
+nlohmann::ordered_json start_attitude_json(const StartAttitude& a) {
+  nlohmann::ordered_json j;
+  j["source"] = a.source;
+  j["roll"] = angle_json(a.roll);
+  j["pitch"] = angle_json(a.pitch);
+  j["yaw"] = angle_json(a.yaw);
+  j["window_m"] = a.window_m;
+  j["window_frames"] = a.window_frames;
+  j["unobservable"] = a.unobservable.empty() ? nlohmann::ordered_json(nullptr)
+                                             : nlohmann::ordered_json(a.unobservable);
+  j["unobservable_bound_deg"] = a.constrained_sigma_rad * 180.0 / M_PI;
+  j["constraint"] = a.constraint;
+  j["detail"] = a.detail;
+  return j;
+}
+
 }  // namespace
 
 nlohmann::ordered_json result_to_json(const EvalResult& r) {
   nlohmann::ordered_json j;
   j["distance_m"] = r.drift.distance_m;
   j["final_drift_m"] = r.drift.final_drift_m;
+  j["final_drift_m_uncertainty"] = sigma_json(r.drift_uncertainty.sigma_m);
   j["drift_pct"] = r.drift.drift_pct;
+  j["drift_pct_uncertainty"] = sigma_json(r.drift_uncertainty.sigma_pct);
+  j["drift_uncertainty_note"] = r.drift_uncertainty.note;
   j["horizontal_drift_m"] = r.drift.horizontal_drift_m;
   j["vertical_drift_m"] = r.drift.vertical_drift_m;
   j["ate_rmse_m"] = r.ate.rmse_m;
@@ -41,6 +68,8 @@ nlohmann::ordered_json result_to_json(const EvalResult& r) {
       {"rotation", matrix_json(r.alignment.rotation)},
       {"translation",
        {r.alignment.translation.x(), r.alignment.translation.y(), r.alignment.translation.z()}}};
+  j["start_attitude"] =
+      r.start_attitude ? start_attitude_json(*r.start_attitude) : nlohmann::ordered_json(nullptr);
   nlohmann::ordered_json reasons = nlohmann::ordered_json::object();
   for (const auto& [reason, count] : r.association.reasons) reasons[reason] = count;
   j["reference"] = {

@@ -19,8 +19,10 @@ std::string fixed(double v, int digits) {
 void metrics_section(std::ostringstream& out, const EvalResult& r) {
   out << "| metric | value |\n|---|---:|\n"
       << "| reference distance | " << fixed(r.drift.distance_m, 3) << " m |\n"
-      << "| final drift (3-D) | " << fixed(r.drift.final_drift_m, 3) << " m |\n"
-      << "| drift | " << fixed(r.drift.drift_pct, 3) << " % |\n"
+      << "| final drift (3-D, 1-sigma) | "
+      << with_uncertainty(r.drift.final_drift_m, r.drift_uncertainty.sigma_m, 3) << " m |\n"
+      << "| drift | " << with_uncertainty(r.drift.drift_pct, r.drift_uncertainty.sigma_pct, 3)
+      << " % |\n"
       << "| horizontal drift | " << fixed(r.drift.horizontal_drift_m, 3) << " m |\n"
       << "| vertical drift | " << fixed(r.drift.vertical_drift_m, 3) << " m |\n"
       << "| ATE RMSE / mean / median / max | " << fixed(r.ate.rmse_m, 3) << " / "
@@ -35,6 +37,7 @@ void metrics_section(std::ostringstream& out, const EvalResult& r) {
   out << " |\n\n";
   if (!r.kitti.note.empty()) out << "KITTI segment metric: " << r.kitti.note << ".\n\n";
   out << "Reference accuracy: " << r.accuracy_note << ".\n\n";
+  out << "Drift uncertainty: " << r.drift_uncertainty.note << ".\n\n";
 }
 
 void reference_section(std::ostringstream& out, const EvalResult& r) {
@@ -44,6 +47,14 @@ void reference_section(std::ostringstream& out, const EvalResult& r) {
   out << "- alignment: `" << align_mode_name(r.alignment.mode) << "`: " << r.alignment.detail
       << " (" << r.alignment.frames_used << " frames)";
   if (r.alignment.mode == AlignMode::kSim3) out << ", scale " << fixed(r.alignment.scale, 5);
+  if (r.start_attitude) {
+    out << "\n- start attitude: " << start_attitude_text(*r.start_attitude);
+    if (r.start_attitude->source == "reference") {
+      out << ": taken from the reference's orientation, not estimated";
+    } else if (!r.start_attitude->unobservable.empty()) {
+      out << "; " << r.start_attitude->constraint;
+    }
+  }
   out << "\n- frames: " << r.frames.size() << " of " << r.trajectory_frames << " matched, "
       << r.association.unmatched << " unmatched";
   for (const auto& [reason, count] : r.association.reasons) {

@@ -84,10 +84,11 @@ TEST_F(CompareCli, WritesTheTablePlotsAndReportDeterministically) {
   ASSERT_EQ(b.code, 0) << b.out;
 
   const std::string csv = slurp(dir_ / "a" / "table.csv");
-  EXPECT_EQ(csv.rfind("method,distance_m,drift_m,drift_pct,horizontal_m,vertical_m,ate_rmse_m,"
-                      "hz,frames_matched,frames\n",
-                      0),
-            0u)
+  EXPECT_EQ(
+      csv.rfind("method,distance_m,drift_m,drift_m_uncertainty,drift_pct,drift_pct_uncertainty,"
+                "horizontal_m,vertical_m,ate_rmse_m,hz,frames_matched,frames\n",
+                0),
+      0u)
       << csv;
   EXPECT_NE(csv.find("\nlego,"), std::string::npos);
   EXPECT_NE(csv.find("\ngpf,"), std::string::npos);

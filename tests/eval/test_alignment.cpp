@@ -22,7 +22,7 @@ std::vector<Eigen::Vector3d> positions(const Trajectory& t) {
 
 TEST(Alignment, AutoPicksOriginWhenTheReferenceHasOrientation) {
   EXPECT_EQ(parse_align_mode("auto", true), AlignMode::kOrigin);
-  EXPECT_EQ(parse_align_mode("auto", false), AlignMode::kFirstMetres);
+  EXPECT_EQ(parse_align_mode("auto", false), AlignMode::kStartAttitude);
   EXPECT_EQ(parse_align_mode("sim3", true), AlignMode::kSim3);
   EXPECT_THROW(parse_align_mode("best", true), Error);
 }

@@ -31,7 +31,7 @@ Reference load_reference(const Config& config, const ReferenceRequest& request,
 
 /// Command-line values that replace the config's eval section when set.
 struct EvalOverrides {
-  std::optional<std::string> reference, align;
+  std::optional<std::string> reference, align, start_attitude;
   std::optional<double> first_metres, clock_offset_s, max_gap_s, rpe_delta_m;
 };
 /// Applies and validates (usage Error on a bad value).

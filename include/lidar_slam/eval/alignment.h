@@ -9,14 +9,15 @@
 namespace lidar_slam {
 
 enum class AlignMode {
-  kOrigin,       ///< first pose onto the reference's first pose (needs its orientation)
-  kFirstMetres,  ///< fit on the first N metres of path: SE(3), or yaw + translation
-  kSe3,          ///< Umeyama rotation + translation on all positions
-  kSim3,         ///< Umeyama with scale on all positions
+  kOrigin,         ///< first pose onto the reference's first pose (needs its orientation)
+  kStartAttitude,  ///< start pinned on the first fix, rotation from the first stretch
+  kFirstMetres,    ///< fit on the first N metres of path: SE(3), or yaw + translation
+  kSe3,            ///< Umeyama rotation + translation on all positions
+  kSim3,           ///< Umeyama with scale on all positions
 };
 
-/// origin | first-metres | se3 | sim3; auto -> origin when the reference has orientation,
-/// first-metres otherwise. Throws a usage Error on an unknown name.
+/// origin | start-attitude | first-metres | se3 | sim3; auto -> origin when the reference has
+/// orientation, start-attitude otherwise. Throws a usage Error on an unknown name.
 AlignMode parse_align_mode(const std::string& name, bool reference_has_orientation);
 const char* align_mode_name(AlignMode mode);
 

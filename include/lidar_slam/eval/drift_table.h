@@ -14,6 +14,8 @@ struct DriftRow {
   double distance_m = 0.0;
   double drift_m = 0.0;
   double drift_pct = 0.0;
+  double drift_sigma_m = -1.0;    ///< 1-sigma of drift_m; < 0 when not stated
+  double drift_sigma_pct = -1.0;  ///< the same in percentage points
   double horizontal_m = 0.0;
   double vertical_m = 0.0;
   double ate_rmse_m = 0.0;
@@ -21,6 +23,12 @@ struct DriftRow {
   std::size_t frames = 0;   ///< trajectory frames
   std::size_t matched = 0;  ///< frames scored
 };
+
+/// "0.456 ± 0.050" (1-sigma), or "0.456" when sigma < 0.
+std::string with_uncertainty(double value, double sigma, int digits);
+
+/// The start attitude in one line: "roll 8.12 ± 0.03, pitch ..., yaw ... deg (estimated ...)".
+std::string start_attitude_text(const StartAttitude& attitude);
 
 DriftRow make_drift_row(const std::string& method, const EvalResult& result, double hz);
 

@@ -2,15 +2,18 @@
 // One evaluation: associate frame times with the reference, align, measure. Pure: no files.
 #include <Eigen/Core>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "lidar_slam/common/trajectory.h"
 #include "lidar_slam/eval/alignment.h"
 #include "lidar_slam/eval/association.h"
+#include "lidar_slam/eval/drift_uncertainty.h"
 #include "lidar_slam/eval/kitti_segments.h"
 #include "lidar_slam/eval/metrics.h"
 #include "lidar_slam/eval/reference.h"
+#include "lidar_slam/eval/start_attitude.h"
 
 namespace lidar_slam {
 
@@ -18,6 +21,9 @@ struct EvalSettings {
   AssociationOptions association;
   std::string align = "auto";  ///< see parse_align_mode
   FirstMetresOptions first_metres;
+  StartAttitudeOptions start_attitude;
+  /// --start-attitude: the vehicle's attitude at the start, replacing the estimate.
+  std::optional<GivenAttitude> given_attitude;
   double rpe_delta_m = 10.0;
   /// The point of the vehicle a position-only reference measures (GPS antenna), in the
   /// vehicle frame; applied to the trajectory. Oriented references are moved to the vehicle
@@ -40,6 +46,10 @@ struct EvalResult {
   std::size_t trajectory_frames = 0;
   Association association;  ///< matched frames before alignment, unmatched counts
   Alignment alignment;
+  /// The vehicle's attitude at the start and where it came from (estimated, given, reference);
+  /// unset for se3, sim3 and first-metres, which fit no start attitude.
+  std::optional<StartAttitude> start_attitude;
+  DriftUncertainty drift_uncertainty;
   std::vector<AlignedFrame> frames;
   DriftMetrics drift;
   AteMetrics ate;

@@ -1,0 +1,153 @@
+#include "lidar_slam/eval/start_attitude.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "eval/synthetic.h"
+#include "lidar_slam/common/error.h"
+#include "lidar_slam/eval/evaluate.h"
+
+namespace lidar_slam {
+namespace {
+
+using testing::curved_drive;
+using testing::positions_of;
+using testing::straight_drive;
+using testing::transformed;
+
+constexpr double kDeg = M_PI / 180.0;
+
+/// The vehicle's attitude at the start in ENU: 8 deg roll, -6 deg pitch (nose down), 30 deg yaw.
+Eigen::Isometry3d tilted_start() {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = rotation_rpy(8.0 * kDeg, -6.0 * kDeg, 30.0 * kDeg);
+  t.translation() = Eigen::Vector3d(500.0, -200.0, 40.0);
+  return t;
+}
+
+/// The trajectory as SLAM reports it (its first pose is its world frame) and the reference's
+/// ENU positions of the same drive started on a tilted vehicle.
+struct Drive {
+  Trajectory estimate;
+  Reference reference;
+};
+
+Drive tilted(const Trajectory& level) {
+  return {level, positions_of(transformed(level, tilted_start()))};
+}
+
+EvalSettings start_attitude_settings() {
+  EvalSettings s;
+  s.align = "auto";
+  return s;
+}
+
+TEST(StartAttitude, RecoversEveryAngleOfATiltedStartOnACurvedDrive) {
+  const Drive d = tilted(curved_drive(600));  // straight for 15 m, then a left turn
+  const EvalResult r = evaluate(d.estimate, d.reference, start_attitude_settings());
+  ASSERT_TRUE(r.start_attitude);
+  const StartAttitude& a = *r.start_attitude;
+  EXPECT_EQ(a.source, "estimated");
+  EXPECT_NEAR(a.roll.deg, 8.0, 0.05);
+  EXPECT_NEAR(a.pitch.deg, -6.0, 0.05);
+  EXPECT_NEAR(a.yaw.deg, 30.0, 0.05);
+  EXPECT_TRUE(a.unobservable.empty()) << a.detail;
+  EXPECT_NEAR(r.drift.final_drift_m, 0.0, 1e-6);
+  EXPECT_NEAR(r.drift.vertical_drift_m, 0.0, 1e-6);
+}
+
+TEST(StartAttitude, AStraightDriveFixesHeadingAndSlopeAndSaysRollIsUnobservable) {
+  const Drive d = tilted(straight_drive(400));
+  const EvalResult r = evaluate(d.estimate, d.reference, start_attitude_settings());
+  ASSERT_TRUE(r.start_attitude);
+  const StartAttitude& a = *r.start_attitude;
+  EXPECT_NEAR(a.pitch.deg, -6.0, 0.05);
+  EXPECT_NEAR(a.yaw.deg, 30.0, 0.05);
+  EXPECT_EQ(a.unobservable, "roll");
+  EXPECT_FALSE(a.roll.observable);
+  EXPECT_NEAR(a.roll.deg, 0.0, 1e-6);        // the constraint
+  EXPECT_NEAR(a.roll.sigma_deg, 10.0, 0.5);  // the bound
+  // On a straight line the unknown roll moves nothing: the drift is still exact.
+  EXPECT_NEAR(r.drift.final_drift_m, 0.0, 1e-6);
+}
+
+TEST(StartAttitude, TheOldYawOnlyFitTakesATiltedStartForDrift) {
+  // What the start attitude fixes: first-metres fits yaw alone on the straight start.
+  const Drive d = tilted(curved_drive(600, 100.0, 5.0, 5.0));
+  EvalSettings s;
+  s.align = "first-metres";
+  EXPECT_GT(evaluate(d.estimate, d.reference, s).drift.vertical_drift_m, 5.0);
+  EXPECT_LT(evaluate(d.estimate, d.reference, start_attitude_settings()).drift.final_drift_m, 1e-6);
+}
+
+TEST(StartAttitude, AGivenAttitudeIsUsedAndAMissingYawIsFitted) {
+  const Drive d = tilted(straight_drive(400));
+  EvalSettings s = start_attitude_settings();
+  s.given_attitude = parse_given_attitude("8,-6");
+  const EvalResult r = evaluate(d.estimate, d.reference, s);
+  ASSERT_TRUE(r.start_attitude);
+  EXPECT_EQ(r.start_attitude->source, "given roll/pitch, estimated yaw");
+  EXPECT_NEAR(r.start_attitude->roll.deg, 8.0, 1e-9);
+  EXPECT_NEAR(r.start_attitude->yaw.deg, 30.0, 0.05);
+  s.given_attitude = parse_given_attitude("8,-6,30");
+  const EvalResult g = evaluate(d.estimate, d.reference, s);
+  EXPECT_EQ(g.start_attitude->source, "given");
+  EXPECT_NEAR(g.drift.final_drift_m, 0.0, 1e-6);
+}
+
+TEST(StartAttitude, MalformedOrMisplacedGivenAttitudeIsAUsageError) {
+  EXPECT_THROW(parse_given_attitude("8"), Error);
+  EXPECT_THROW(parse_given_attitude("8,x"), Error);
+  EXPECT_THROW(parse_given_attitude("1,2,3,4"), Error);
+  const Trajectory level = curved_drive(200);
+  EvalSettings s = start_attitude_settings();
+  s.given_attitude = parse_given_attitude("1,2");
+  // An oriented reference carries its own attitude.
+  EXPECT_THROW(evaluate(level, pose_reference(level, "gt.tum"), s), Error);
+}
+
+TEST(StartAttitude, AnOrientedReferenceGivesTheAttitudeItself) {
+  const Trajectory truth = transformed(curved_drive(200), tilted_start());
+  const EvalResult r = evaluate(curved_drive(200), pose_reference(truth, "gt.tum"), {});
+  ASSERT_TRUE(r.start_attitude);
+  EXPECT_EQ(r.start_attitude->source, "reference");
+  EXPECT_NEAR(r.start_attitude->roll.deg, 8.0, 1e-9);
+  EXPECT_DOUBLE_EQ(r.drift_uncertainty.sigma_m, 0.0);  // exact reference
+}
+
+TEST(DriftUncertainty, PropagatedSigmaMatchesAMonteCarloOfReferenceNoise) {
+  // A trajectory 1 % too long, scored against a reference with 2 cm / 4 cm noise: the spread
+  // of the drift over many noisy logs must match the propagated 1-sigma.
+  const Trajectory level = curved_drive(400);
+  Trajectory estimate = level;
+  for (auto& sp : estimate) sp.pose.translation() *= 1.01;
+  const Reference clean = positions_of(transformed(level, tilted_start()));
+  EvalSettings s = start_attitude_settings();
+  s.start_attitude.estimate_error_fraction = 0.0;  // reference noise only
+  std::mt19937 rng(7);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const int trials = 150;
+  double sum = 0.0, sum2 = 0.0, sigma = 0.0;
+  for (int t = 0; t < trials; ++t) {
+    Reference noisy = clean;
+    for (auto& sample : noisy.samples) {
+      sample.accuracy_m = 0.02;
+      sample.position +=
+          Eigen::Vector3d(0.02 * normal(rng), 0.02 * normal(rng), 0.04 * normal(rng));
+    }
+    const EvalResult r = evaluate(estimate, noisy, s);
+    sum += r.drift.final_drift_m;
+    sum2 += r.drift.final_drift_m * r.drift.final_drift_m;
+    sigma += r.drift_uncertainty.sigma_m / trials;
+  }
+  const double mean = sum / trials;
+  const double spread = std::sqrt(sum2 / trials - mean * mean);
+  EXPECT_GT(spread, 0.0);
+  EXPECT_GT(sigma / spread, 0.75) << "propagated " << sigma << " m, Monte-Carlo " << spread;
+  EXPECT_LT(sigma / spread, 1.33) << "propagated " << sigma << " m, Monte-Carlo " << spread;
+}
+
+}  // namespace
+}  // namespace lidar_slam
