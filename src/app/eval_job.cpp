@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "lidar_slam/common/atomic_file.h"
@@ -80,6 +81,21 @@ void place_oxts(const Config& config, const ReferenceRequest& request, Reference
                              vec_text(antenna(config)) + " in the vehicle frame, axes aligned");
 }
 
+/// True when the first pose line has the 12 numbers of a KITTI pose file.
+bool is_kitti_pose_file(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::string field;
+    std::size_t count = 0;
+    while (fields >> field) ++count;
+    if (count == 0 || line.find_first_not_of(" \t") == line.find('#')) continue;
+    return count == 12;
+  }
+  return false;
+}
+
 }  // namespace
 
 void apply_eval_overrides(Config& config, const EvalOverrides& o) {
@@ -127,6 +143,8 @@ Reference load_reference(const Config& config, const ReferenceRequest& request,
     Reference ref =
         pose_reference(read_trajectory(request.gt_poses, request.gt_times), request.gt_poses);
     ref.body_note = "ground-truth poses taken as vehicle poses";
+    // A KITTI pose file has no stamps of its own: never assume a rate.
+    ref.row_stamps = request.gt_times.empty() && is_kitti_pose_file(request.gt_poses);
     return ref;
   }
   GpsReadOptions options;

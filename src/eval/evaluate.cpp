@@ -74,7 +74,7 @@ void check_given_attitude(const EvalSettings& settings, AlignMode mode, bool ori
   if (!settings.given_attitude) return;
   if (oriented) {
     throw_usage_error(
-        "--start-attitude is for position-only references (NMEA, CSV, OXTS --reference gps): "
+        "--start-attitude is for position-only references (NMEA, CSV): "
         "this reference has its own orientation, which is used");
   }
   if (mode != AlignMode::kStartAttitude) {
@@ -142,8 +142,10 @@ void describe_accuracy(EvalResult& r) {
 
 }  // namespace
 
-EvalResult evaluate(const Trajectory& trajectory, const Reference& reference,
+EvalResult evaluate(const Trajectory& trajectory, const Reference& given,
                     const EvalSettings& settings) {
+  Reference reference = given;
+  stamp_rows_like(reference, trajectory);
   EvalResult r;
   r.reference_kind = reference.kind;
   r.reference_file = reference.file;

@@ -127,4 +127,22 @@ double path_length(const std::vector<ReferenceSample>& samples) {
   return length;
 }
 
+void stamp_rows_like(Reference& reference, const Trajectory& trajectory) {
+  if (!reference.row_stamps) return;
+  if (reference.samples.size() != trajectory.size()) {
+    throw_input_error(
+        reference.file, -1,
+        "is a KITTI pose file without times: its " + std::to_string(reference.samples.size()) +
+            " poses cannot be paired row by row with the trajectory's " +
+            std::to_string(trajectory.size()) + " frames; give their times with --gt-times FILE");
+  }
+  for (std::size_t i = 0; i < trajectory.size(); ++i) {
+    reference.samples[i].stamp = trajectory[i].stamp;
+  }
+  reference.row_stamps = false;
+  reference.body_note +=
+      (reference.body_note.empty() ? "" : "; ") + std::string("associated row by row (") +
+      std::to_string(trajectory.size()) + " poses, one per trajectory frame; no --gt-times)";
+}
+
 }  // namespace lidar_slam

@@ -80,3 +80,32 @@ TEST(Association, SlerpsOrientation) {
 
 }  // namespace
 }  // namespace lidar_slam
+
+namespace lidar_slam {
+namespace {
+
+TEST(RowStamps, AKittiPoseFileWithoutTimesIsPairedRowByRowAtTheTrajectorysRate) {
+  // A 2 Hz drive: 10 Hz row stamps would pair frame k with pose 5k and report drift.
+  Trajectory truth = testing::straight_drive(40);
+  for (std::size_t i = 0; i < truth.size(); ++i) truth[i].stamp = 0.5 * static_cast<double>(i);
+  Trajectory estimate = truth;
+  for (auto& sp : estimate) sp.pose.translation() *= 1.05;  // 5 % too long
+  Trajectory rows = truth;
+  for (std::size_t i = 0; i < rows.size(); ++i) rows[i].stamp = 0.1 * static_cast<double>(i);
+  Reference ref = pose_reference(rows, "poses.txt");
+  ref.row_stamps = true;
+  const EvalResult r = evaluate(estimate, ref, {});
+  EXPECT_EQ(r.frames.size(), truth.size());
+  EXPECT_NEAR(r.drift.drift_pct, 5.0, 1e-6);
+  EXPECT_NE(r.reference_body_note.find("row by row"), std::string::npos) << r.reference_body_note;
+  estimate.pop_back();
+  try {
+    evaluate(estimate, ref, {});
+    FAIL() << "counts differ: must refuse";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--gt-times"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace lidar_slam

@@ -149,5 +149,49 @@ TEST(DriftUncertainty, PropagatedSigmaMatchesAMonteCarloOfReferenceNoise) {
   EXPECT_LT(sigma / spread, 1.33) << "propagated " << sigma << " m, Monte-Carlo " << spread;
 }
 
+/// A level drive of 700 m (100 m straight, then a wide left turn) as SLAM would report it:
+/// its heading drifts by 1e-4 rad per metre and it climbs 0.2 % too much.
+Trajectory drifting(const Trajectory& level) {
+  Trajectory out = level;
+  Eigen::Vector3d p = level.front().pose.translation();
+  double s = 0.0;
+  for (std::size_t k = 1; k < level.size(); ++k) {
+    const Eigen::Vector3d step = level[k].pose.translation() - level[k - 1].pose.translation();
+    s += step.norm();
+    p += Eigen::AngleAxisd(1e-4 * s, Eigen::Vector3d::UnitZ()) * step +
+         Eigen::Vector3d(0.0, 0.0, 0.002 * step.norm());
+    out[k].pose.translation() = p;
+  }
+  return out;
+}
+
+TEST(StartAttitude, TiltedStartsFrom0To12DegreesGiveTheExactDriftWithinItsUncertainty) {
+  const Trajectory level = curved_drive(1400, 0.0, 5.0, 20.0, 0.05);
+  const Trajectory estimate = drifting(level);
+  std::mt19937 rng(11);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (const double tilt : {0.0, 4.0, 8.0, 12.0}) {
+    Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
+    start.linear() = rotation_rpy(tilt * kDeg, -tilt * kDeg, 30.0 * kDeg);
+    const Trajectory truth = transformed(level, start);
+    const EvalResult exact = evaluate(estimate, pose_reference(truth, "gt.tum"), {});
+    Reference rtk = positions_of(truth);  // RTK fixed: 1.5 cm horizontal, 3 cm vertical
+    for (auto& sample : rtk.samples) {
+      sample.accuracy_m = 0.015;
+      sample.position +=
+          Eigen::Vector3d(0.015 * normal(rng), 0.015 * normal(rng), 0.03 * normal(rng));
+    }
+    const EvalResult gps = evaluate(estimate, rtk, start_attitude_settings());
+    SCOPED_TRACE("tilt " + std::to_string(tilt) + " deg: " + gps.start_attitude->detail);
+    EXPECT_GT(exact.drift.drift_pct, 1.0);
+    EXPECT_NEAR(gps.drift.drift_pct, exact.drift.drift_pct, 0.25);
+    EXPECT_NEAR(gps.drift.vertical_drift_m, exact.drift.vertical_drift_m, 1.0);
+    EXPECT_LE(std::abs(gps.drift.final_drift_m - exact.drift.final_drift_m),
+              2.0 * gps.drift_uncertainty.sigma_m);
+    EXPECT_NEAR(gps.start_attitude->roll.deg, tilt, 0.5);
+    EXPECT_NEAR(gps.start_attitude->pitch.deg, -tilt, 0.5);
+  }
+}
+
 }  // namespace
 }  // namespace lidar_slam

@@ -7,7 +7,7 @@ namespace lidar_slam {
 
 struct EvalOptions {
   /// auto | origin | start-attitude | first-metres | se3 | sim3. auto = origin when the
-  /// reference has orientation (OXTS ins, poses), start-attitude for position-only logs.
+  /// reference has orientation (OXTS, poses), start-attitude for position-only logs.
   std::string align = "auto";
   /// Shortest window of first-metres and start-attitude alignment, m of reference path.
   double first_metres = 10.0;

@@ -31,6 +31,9 @@ struct Reference {
   bool has_orientation = false;
   /// How the evaluated body was placed relative to what the log measures (lever arm, calib).
   std::string body_note;
+  /// The samples' stamps are row numbers, not times (a KITTI pose file without --gt-times):
+  /// evaluate() pairs them with the trajectory's frames row by row, or refuses.
+  bool row_stamps = false;
   std::vector<ReferenceSample> samples;
 };
 
@@ -53,6 +56,10 @@ Eigen::Quaterniond oxts_orientation(double roll, double pitch, double yaw);
 /// orientation (use the antenna lever arm on the trajectory side instead).
 void move_reference_to_body(Reference& reference, const Eigen::Isometry3d& ref_T_body,
                             const std::string& note);
+
+/// For a reference with row_stamps: the trajectory's stamps, row by row, and a note saying
+/// so. Throws an input Error naming --gt-times when the counts differ (no rate is assumed).
+void stamp_rows_like(Reference& reference, const Trajectory& trajectory);
 
 /// Path length of the reference samples (3-D), for reports.
 double path_length(const std::vector<ReferenceSample>& samples);

@@ -1,6 +1,6 @@
 #pragma once
 // The rotation from a trajectory's world frame (its first sensor frame, tilted like the ground
-// the vehicle starts on) to the ENU frame of a position-only reference (NMEA, CSV, OXTS gps).
+// the vehicle starts on) to the ENU frame of a position-only reference (NMEA, CSV).
 // Positions alone fix it only through the shape of the path: a straight stretch gives the
 // heading and the slope of travel, the roll about the travel direction needs a turn or a climb.
 // So it is fitted on the first stretch, grown until the rotation is well conditioned, and the
