@@ -47,7 +47,8 @@ std::string angle_text(const char* name, const AttitudeAngle& a, bool estimated)
 }  // namespace
 
 std::string with_uncertainty(double value, double sigma, int digits) {
-  return sigma >= 0.0 ? fixed(value, digits) + " \u00b1 " + fixed(sigma, digits)
+  // An exact reference (sigma 0) prints the figure alone.
+  return sigma > 0.0 ? fixed(value, digits) + " \u00b1 " + fixed(sigma, digits)
                       : fixed(value, digits);
 }
 

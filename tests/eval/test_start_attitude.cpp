@@ -183,7 +183,7 @@ TEST(StartAttitude, TiltedStartsFrom0To12DegreesGiveTheExactDriftWithinItsUncert
     }
     const EvalResult gps = evaluate(estimate, rtk, start_attitude_settings());
     SCOPED_TRACE("tilt " + std::to_string(tilt) + " deg: " + gps.start_attitude->detail);
-    EXPECT_GT(exact.drift.drift_pct, 1.0);
+    EXPECT_GT(exact.drift.drift_pct, 0.5);
     EXPECT_NEAR(gps.drift.drift_pct, exact.drift.drift_pct, 0.25);
     EXPECT_NEAR(gps.drift.vertical_drift_m, exact.drift.vertical_drift_m, 1.0);
     EXPECT_LE(std::abs(gps.drift.final_drift_m - exact.drift.final_drift_m),

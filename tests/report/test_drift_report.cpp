@@ -37,7 +37,8 @@ TEST(DriftTable, PaperColumnsFirstAndFixedDigits) {
   const std::string no_hz = drift_table_markdown({make_drift_row("refined", r, 9.87)}, false);
   EXPECT_EQ(no_hz.find("Hz"), std::string::npos);
   const std::string csv = drift_table_csv({make_drift_row("refined", r, -1.0)}, true);
-  EXPECT_NE(csv.find("refined,50.000,1.000,2.000,1.000,0.000,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("refined,50.000,1.000,0.000,2.000,0.000,1.000,0.000,"), std::string::npos)
+      << csv;  // exact reference: uncertainty 0
   EXPECT_NE(csv.find(",-,101,101"), std::string::npos) << csv;
   const std::string json = drift_table_json({make_drift_row("lego", r, 5.0)}, true);
   EXPECT_NE(json.find("\"drift_pct\": 2.0"), std::string::npos) << json;

@@ -24,7 +24,7 @@ struct DriftRow {
   std::size_t matched = 0;  ///< frames scored
 };
 
-/// "0.456 ± 0.050" (1-sigma), or "0.456" when sigma < 0.
+/// "0.456 ± 0.050" (1-sigma), or "0.456" when sigma <= 0 (unknown, or an exact reference).
 std::string with_uncertainty(double value, double sigma, int digits);
 
 /// The start attitude in one line: "roll 8.12 ± 0.03, pitch ..., yaw ... deg (estimated ...)".
