@@ -117,6 +117,22 @@ class CliProcess {
   std::string err_;
 };
 
+/// How one run of the CLI ended: its exit code (as CliProcess::wait gives it) and its stderr.
+struct CliOutcome {
+  int code = -1;
+  std::string err;
+};
+
+/// Runs the CLI with `args` to its end (killed after `timeout_s`) and returns how it ended.
+inline CliOutcome run_to_end(const std::vector<std::string>& args, double timeout_s = 120,
+                             const ChildOptions& options = {}) {
+  CliProcess child(args, options);
+  CliOutcome outcome;
+  outcome.code = child.wait(timeout_s);
+  outcome.err = child.stderr_text();
+  return outcome;
+}
+
 /// Frames done according to the last progress bar update ("[###...] 12/154"), or 0.
 inline std::size_t frames_done(const std::string& text) {
   const std::size_t slash = text.rfind('/');

@@ -27,7 +27,6 @@ namespace {
 namespace fs = std::filesystem;
 using testing::bytes;
 using testing::ChildOptions;
-using testing::CliProcess;
 using testing::files_under;
 using testing::without_hz_column;
 using testing::without_timing;
@@ -40,21 +39,14 @@ fs::path scratch(const std::string& name) { return testing::scratch_dir("failed_
 /// as parallel processes, so nothing may be shared between them.
 fs::path street_in(const fs::path& dir) { return hostile::street_sequence(dir / "street"); }
 
-struct Outcome {
-  int code = -1;
-  std::string err;
-};
+using Outcome = testing::CliOutcome;
 
 Outcome run_cli(std::vector<std::string> args, const fs::path& out, rlim_t file_size_limit) {
   args.push_back("--out");
   args.push_back(out.string());
   ChildOptions options;
   options.file_size_limit = file_size_limit;
-  CliProcess child(args, options);
-  Outcome o;
-  o.code = child.wait(600);
-  o.err = child.stderr_text();
-  return o;
+  return testing::run_to_end(args, 600, options);
 }
 
 /// run.json of a run that did not finish: whatever else it says, it says so.

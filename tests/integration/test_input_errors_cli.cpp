@@ -16,7 +16,6 @@ namespace lidar_slam {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::CliProcess;
 
 const std::string kConfig = std::string(LIDAR_SLAM_SOURCE_DIR) + "/configs/vlp16.yaml";
 const std::string kCorpus = std::string(LIDAR_SLAM_SOURCE_DIR) + "/tests/fuzz/corpus";
@@ -28,18 +27,9 @@ void write_text(const fs::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
-struct Outcome {
-  int code = -1;
-  std::string err;
-};
+using Outcome = testing::CliOutcome;
 
-Outcome run_cli(const std::vector<std::string>& args) {
-  CliProcess child(args);
-  Outcome o;
-  o.code = child.wait(120);
-  o.err = child.stderr_text();
-  return o;
-}
+Outcome run_cli(const std::vector<std::string>& args) { return testing::run_to_end(args); }
 
 // Issue 26: this 121-byte PCD made `lidar_slam run` die of a segfault inside PCL (exit 139).
 TEST(InputErrorsCli, RunOnTheIssue26PcdIsExit2AtFileAndLine) {

@@ -12,24 +12,14 @@ namespace lidar_slam {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::CliProcess;
 
 const std::string kSource = LIDAR_SLAM_SOURCE_DIR;
 const std::string kRecordings = kSource + "/../shared/data/recordings";
 const std::string kHdl32 = kRecordings + "/velodyne_pcap/hdl32_example.pcap";
 
-struct Outcome {
-  int code = -1;
-  std::string err;
-};
+using Outcome = testing::CliOutcome;
 
-Outcome run_cli(const std::vector<std::string>& args) {
-  CliProcess child(args);
-  Outcome o;
-  o.code = child.wait(120);
-  o.err = child.stderr_text();
-  return o;
-}
+Outcome run_cli(const std::vector<std::string>& args) { return testing::run_to_end(args); }
 
 std::size_t lines_in(const fs::path& file) {
   std::ifstream in(file);

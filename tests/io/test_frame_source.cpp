@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "expect_input_error.h"
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/io/point_cloud_io.h"
 #include "scratch_dir.h"
@@ -12,6 +13,8 @@ namespace lidar_slam {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::contains;
+using testing::input_error_of;
 using testing::scratch_dir;
 using testing::write_file;
 
@@ -21,22 +24,6 @@ void write_tagged_bin(const fs::path& path, float tag) {
   p.x = tag;
   p.z = 1.F;
   write_kitti_bin(path.string(), {p});
-}
-
-template <class F>
-Error input_error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::kInput) << e.what();
-    return e;
-  }
-  ADD_FAILURE() << "no Error thrown";
-  return Error(ErrorKind::kInternal, "none");
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
 }
 
 fs::path three_frames(const fs::path& dir) {

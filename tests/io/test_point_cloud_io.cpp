@@ -9,6 +9,7 @@
 #include <limits>
 #include <random>
 
+#include "expect_input_error.h"
 #include "lidar_slam/common/error.h"
 #include "scratch_dir.h"
 
@@ -17,6 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::bytes_of;
+using testing::input_error_of;
 using testing::scratch_dir;
 using testing::write_file;
 
@@ -39,19 +41,6 @@ std::string floats(std::initializer_list<float> values) {
   std::string out;
   for (const float v : values) out += bytes_of(v);
   return out;
-}
-
-// Runs f, which must throw an input Error; returns it for checks on message and location.
-template <class F>
-Error input_error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::kInput) << e.what();
-    return e;
-  }
-  ADD_FAILURE() << "no Error thrown";
-  return Error(ErrorKind::kInternal, "none");
 }
 
 std::string pcd_header(const std::string& fields, const std::string& sizes,

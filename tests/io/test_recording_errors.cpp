@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "expect_input_error.h"
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/io/frame_source.h"
 #include "lidar_slam/io/gps_log.h"
@@ -16,27 +17,13 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::bytes_of;
+using testing::contains;
+using testing::input_error_of;
 using testing::scratch_dir;
 using testing::write_file;
 
 const fs::path kRecordings =
     fs::path(LIDAR_SLAM_SOURCE_DIR) / ".." / "shared" / "data" / "recordings";
-
-template <class F>
-Error input_error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::kInput) << e.what();
-    return e;
-  }
-  ADD_FAILURE() << "no Error thrown";
-  return Error(ErrorKind::kInternal, "none");
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 std::string read_bytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);

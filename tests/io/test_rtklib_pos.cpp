@@ -7,6 +7,7 @@
 
 #include <filesystem>
 
+#include "expect_input_error.h"
 #include "io/rtklib_pos_fixture.h"
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/io/gps_writer.h"
@@ -17,6 +18,7 @@ namespace lidar_slam {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::input_error_of;
 using testing::PosStyle;
 using testing::scratch_dir;
 
@@ -107,18 +109,6 @@ TEST(RtklibPos, MinimumFixKeepsRtkOnly) {
   // Q 1 or 2 in 7 of every 10 epochs: 15 whole cycles (105) + 4 of the last 4 (all Q 1).
   EXPECT_EQ(log.fixes.size(), 109U);
   EXPECT_EQ(log.dropped.at(drop_reason::kBelowMinFix), 45U);
-}
-
-template <class F>
-Error input_error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::kInput) << e.what();
-    return e;
-  }
-  ADD_FAILURE() << "no Error thrown";
-  return Error(ErrorKind::kInternal, "none");
 }
 
 TEST(RtklibPos, BadLinesAreErrorsAtTheirLine) {

@@ -11,6 +11,7 @@
 #include <map>
 #include <sstream>
 
+#include "expect_input_error.h"
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/io/frame_source.h"
 #include "lidar_slam/io/gps_log.h"
@@ -23,27 +24,13 @@ namespace lidar_slam {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::contains;
+using testing::input_error_of;
 
 const fs::path kRecordings =
     fs::path(LIDAR_SLAM_SOURCE_DIR) / ".." / "shared" / "data" / "recordings";
 const std::string kHdl32 = (kRecordings / "velodyne_pcap" / "hdl32_example.pcap").string();
 const fs::path kNebula = kRecordings / "velodyne_ros2_nebula";
-
-template <class F>
-Error input_error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::kInput) << e.what();
-    return e;
-  }
-  ADD_FAILURE() << "no Error thrown";
-  return Error(ErrorKind::kInternal, "none");
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 std::string read_bytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
