@@ -181,9 +181,9 @@ BENCHMARK_CAPTURE(BM_FrontEndReused_HDL64, gpf, std::string("gpf"))->Unit(benchm
 /// A VLP-16 in a 20 x 12 m room with a few boxes, ray-cast in memory.
 struct Vlp16Room {
   Config config;
-  config.sensor = test::vlp16();
   Scan scan;
   Vlp16Room() {
+    config.sensor = test::vlp16();
     config.sensor.mount.z = 0.7;
     config.ground.gpf.sensor_height = 0.7;
     scan = test::simulate(config.sensor, test::room_scene()).scan;
