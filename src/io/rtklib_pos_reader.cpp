@@ -84,9 +84,11 @@ std::pair<double, std::size_t> read_time(const PosLine& p) {
   }
   const int week = p.integer(0, "GPS week");
   const double tow = p.number(1, "seconds of week");
-  if (week < 0 || tow < 0 || tow >= 7 * kDay) p.fail("GPS week/seconds out of range");
+  // Week 9999 is the year 2171: past it the line is not a GPS time (and week * 7 would overflow).
+  if (week < 0 || week > 9999 || tow < 0 || tow >= 7 * kDay)
+    p.fail("GPS week/seconds out of range (week 0-9999, seconds 0-604800)");
   const double gps_epoch = static_cast<double>(days_from_civil(1980, 1, 6)) * kDay;
-  return {gps_epoch + week * 7 * kDay + tow, 2};
+  return {gps_epoch + static_cast<double>(week) * 7.0 * kDay + tow, 2};
 }
 
 // d m s (signed degrees) from three fields.

@@ -134,6 +134,10 @@ TEST(RtklibPos, BadLinesAreErrorsAtTheirLine) {
   // Found by fuzz_rtklib_pos: a date shorter than yyyy/mm/dd was cut out of range (a crash).
   const Error short_date = error_for("short.pos", header + "2/09/26 13:0N 49 8 1 1 9\n");
   EXPECT_EQ(short_date.where().line, 3);
+  // Found by fuzz_rtklib_pos: week 1772764997 overflowed int in week * 7 (undefined behaviour).
+  const Error week = error_for("week.pos", header + "1772764997 133360.000 49 8 1 1 9\n");
+  EXPECT_EQ(week.where().line, 3);
+  EXPECT_NE(std::string(week.what()).find("week"), std::string::npos) << week.what();
 }
 
 }  // namespace
