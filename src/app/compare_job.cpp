@@ -71,6 +71,7 @@ RunRequest method_run(const CompareRequest& request, const fs::path& dir,
   run.times_file = request.times_file;
   run.first_frame = request.first_frame;
   run.end_frame = request.end_frame;
+  run.stride = request.stride;
   run.force = request.force;
   run.quiet = request.quiet || request.jobs > 1;  // one progress bar per terminal line
   run.command_line = request.command_line;

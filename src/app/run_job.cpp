@@ -155,6 +155,7 @@ nlohmann::json run_json(const RunRequest& request, const FrameSource& source, co
       {"frames", summary.frames},
       {"frames_requested", end - first},
       {"first_frame", first},
+      {"stride", source.stride()},
       {"input", request.input},
       {"time_source", source.time_source()},
       {"ground_method", summary.ground_method},
@@ -224,6 +225,7 @@ RunSummary run_slam(const Config& base_config, const RunRequest& request) {
   FrameSourceOptions source_options;
   source_options.times_file = request.times_file;
   source_options.scan_period = config.sensor.scan_period;
+  source_options.stride = request.stride;
   const FrameSource source = FrameSource::open(request.input, source_options);
   const std::size_t first = request.first_frame;
   const std::size_t end = std::min(request.end_frame, source.size());

@@ -92,6 +92,8 @@ Action add_compare_command(CLI::App& app) {
                   "comma-separated back-end presets: lego_loam,lidar_slam (OUT/<backend>/<method>/ "
                   "when several)");
   sub->add_option("--frames", a->frames, "A:B, frames A to B-1 of the sequence");
+  sub->add_option("--stride", r.stride, "use every N-th frame (10 Hz at 5: 2 Hz)")
+      ->check(CLI::PositiveNumber);
   a->options[0] = sub->add_option("--reference", a->reference, "OXTS: ins (velocities) | gps")
                       ->check(CLI::IsMember({"ins", "gps"}));
   a->options[1] = sub->add_option("--align", a->align,

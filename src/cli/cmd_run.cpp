@@ -55,6 +55,8 @@ Action add_run_command(CLI::App& app) {
   sub->add_option("--out", args->request.out_dir, "results folder (created)")->default_val("run");
   sub->add_option("--frames", args->frames, "frame range A:B (B exclusive)");
   sub->add_option("--times", args->request.times_file, "explicit frame times file");
+  sub->add_option("--stride", args->request.stride, "use every N-th frame (10 Hz at 5: 2 Hz)")
+      ->check(CLI::PositiveNumber);
   sub->add_flag("--force", args->request.force, "replace an earlier run's results folder");
   sub->add_flag("--save-map", args->request.save_map, "also write map.pcd (voxel filtered)");
   sub->add_flag("--quiet", args->request.quiet, "no progress bar");
@@ -68,6 +70,7 @@ Action add_run_command(CLI::App& app) {
     if (!request.ground_method.empty())
       request.command_line += " --ground " + request.ground_method;
     if (!args->frames.empty()) request.command_line += " --frames " + args->frames;
+    if (request.stride != 1) request.command_line += " --stride " + std::to_string(request.stride);
     (void)app;
     const Config config = load_config(args->config);
     const RunSummary s = run_slam(config, request);

@@ -175,9 +175,30 @@ std::string find_labels_dir(const Layout& layout) {
   return is_dir(labels) ? labels.string() : std::string();
 }
 
+template <typename T>
+std::vector<T> every_nth(const std::vector<T>& all, std::size_t stride) {
+  std::vector<T> kept;
+  kept.reserve((all.size() + stride - 1) / stride);
+  for (std::size_t i = 0; i < all.size(); i += stride) kept.push_back(all[i]);
+  return kept;
+}
+
 }  // namespace
 
 FrameSource FrameSource::open(const std::string& input, const FrameSourceOptions& options) {
+  if (options.stride == 0) throw_usage_error("--stride must be at least 1");
+  FrameSource source = open_every_frame(input, options);
+  if (options.stride == 1) return source;
+  source.stride_ = options.stride;
+  source.paths_ = every_nth(source.paths_, options.stride);
+  source.stamps_ = every_nth(source.stamps_, options.stride);
+  const std::string n = std::to_string(options.stride);
+  source.time_source_ += ", stride " + n + " (frames 0, " + n + ", 2x" + n + ", ...)";
+  return source;
+}
+
+FrameSource FrameSource::open_every_frame(const std::string& input,
+                                          const FrameSourceOptions& options) {
   const fs::path root(input);
   std::error_code ec;
   if (!fs::exists(root, ec)) throw_input_error(input, -1, "no such folder");
@@ -217,7 +238,7 @@ void FrameSource::read(std::size_t i, Scan& scan) const {
                                           std::to_string(paths_.size()) + " requested");
   }
   if (recording_) {
-    recording_->read(i, scan);
+    recording_->read(i * stride_, scan);
   } else {
     read_scan(paths_[i], scan);
   }

@@ -14,6 +14,7 @@
 #include <string>
 #include <thread>
 
+#include "lidar_slam/io/trajectory_io.h"
 #include "process_scratch.h"
 
 namespace {
@@ -82,6 +83,47 @@ TEST(RunCli, BadArgumentsAreUsageErrors) {
   EXPECT_EQ(run("--frames abc --out " + scratch("x").string()), 2);
   EXPECT_EQ(run("--frames 500:600 --out " + scratch("x").string()), 2);
   EXPECT_EQ(run("--ground nope --out " + scratch("x").string()), 2);
+}
+
+nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(slurp(p)); }
+
+// Scores a run's trajectory against the drive's OXTS, as the drift gate does.
+nlohmann::json eval_against_oxts(const fs::path& run_dir) {
+  const std::string cmd = std::string(LIDAR_SLAM_BINARY) + " eval --config " + kConfig +
+                          " --trajectory " + (run_dir / "trajectory.tum").string() + " --gps " +
+                          kDrive + "/oxts --out " + (run_dir / "eval").string() +
+                          " >/dev/null 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  return read_json(run_dir / "eval" / "result.json");
+}
+
+TEST(RunCli, StrideTwoRunsFramesZeroTwoFourAtTheirOwnTimesAndEvalScoresThemSo) {
+  const fs::path every = scratch("stride1");
+  const fs::path half = scratch("stride2");
+  ASSERT_EQ(run("--frames 0:21 --out " + every.string()), 0);            // frames 0..20
+  ASSERT_EQ(run("--stride 2 --frames 0:11 --out " + half.string()), 0);  // 0, 2, .., 20
+  const lidar_slam::Trajectory a = lidar_slam::read_tum((every / "trajectory.tum").string());
+  const lidar_slam::Trajectory b = lidar_slam::read_tum((half / "trajectory.tum").string());
+  ASSERT_EQ(a.size(), 21U);
+  ASSERT_EQ(b.size(), 11U);
+  for (std::size_t i = 0; i < b.size(); ++i) EXPECT_EQ(b[i].stamp, a[2 * i].stamp) << i;
+  const nlohmann::json run_json = read_json(half / "run.json");
+  EXPECT_EQ(run_json["stride"], 2);
+  EXPECT_NE(run_json["time_source"].get<std::string>().find("stride 2"), std::string::npos);
+  EXPECT_NE(run_json["command_line"].get<std::string>().find("--stride 2"), std::string::npos);
+
+  // Both end at frame 20 (2 s, 6.74 m), so the reference spans the same metres and both end
+  // at the same reference pose; a strided run stamped with its new indices' times would end
+  // at frame 10, half way. The reference path through 11 poses is 0.17 mm shorter than
+  // through 21; both runs end 0.337 m off (the reference's own uncertainty is 0.69 m there).
+  const nlohmann::json ea = eval_against_oxts(every);
+  const nlohmann::json eb = eval_against_oxts(half);
+  EXPECT_EQ(ea["reference"]["frames_matched"], 21);
+  EXPECT_EQ(eb["reference"]["frames_matched"], 11);
+  const double distance = ea["distance_m"].get<double>();
+  EXPECT_GT(distance, 6.0);
+  EXPECT_NEAR(eb["distance_m"].get<double>(), distance, 1e-3 * distance);
+  EXPECT_NEAR(eb["final_drift_m"].get<double>(), ea["final_drift_m"].get<double>(), 0.02);
 }
 
 TEST(RunCli, SaveMapWritesAPcd) {

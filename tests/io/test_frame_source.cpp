@@ -209,6 +209,46 @@ TEST(FrameSource, KittiDataFolderGivenDirectlyStillFindsTheDrive) {
   EXPECT_FALSE(source.calib_dir().empty());
 }
 
+TEST(FrameSource, StrideTwoKeepsFramesZeroTwoFourWithTheirOwnTimes) {
+  const fs::path dir = scratch_dir();
+  for (int i = 0; i < 7; ++i) write_tagged_bin(dir / (std::to_string(i) + ".bin"), i);
+  // Uneven times, so a kept frame carrying its new index's time would show.
+  write_file(dir / "times.txt", "0.0\n0.1\n0.25\n0.3\n0.5\n0.55\n0.7\n");
+  FrameSourceOptions options;
+  options.stride = 2;
+  const FrameSource source = FrameSource::open(dir.string(), options);
+  ASSERT_EQ(source.size(), 4U);
+  EXPECT_EQ(source.stride(), 2U);
+  EXPECT_EQ(source.stamps(), (std::vector<double>{0.0, 0.25, 0.5, 0.7}));
+  for (std::size_t i = 0; i < source.size(); ++i) {
+    const Scan scan = source.read(i);
+    EXPECT_EQ(scan.index, i);
+    EXPECT_EQ(scan.points.at(0).x, static_cast<float>(2 * i));
+    EXPECT_EQ(scan.stamp, source.stamps()[i]);
+  }
+  EXPECT_EQ(fs::path(source.paths()[3]).filename(), "6.bin");
+  EXPECT_TRUE(contains(source.time_source(), "stride 2")) << source.time_source();
+}
+
+TEST(FrameSource, StrideChecksTheWholeTimesFileAndRejectsZero) {
+  const fs::path dir = three_frames(scratch_dir());
+  write_file(dir / "times.txt", "0.0\n0.1\n");  // one short: an error at any stride
+  FrameSourceOptions options;
+  options.stride = 2;
+  const Error e = input_error_of([&] { FrameSource::open(dir.string(), options); });
+  EXPECT_TRUE(contains(e.message(), "2 times for 3 frames")) << e.what();
+  fs::remove(dir / "times.txt");
+  options.stride = 5;  // longer than the sequence: the first frame alone
+  EXPECT_EQ(FrameSource::open(dir.string(), options).size(), 1U);
+  options.stride = 0;
+  try {
+    FrameSource::open(dir.string(), options);
+    FAIL() << "no error";
+  } catch (const Error& err) {
+    EXPECT_EQ(err.kind(), ErrorKind::kUsage);
+  }
+}
+
 TEST(FrameSource, ReadOutOfRangeIsAnInternalError) {
   const FrameSource source = FrameSource::open(three_frames(scratch_dir()).string());
   try {

@@ -22,6 +22,7 @@ struct CompareRequest {
   std::string out_dir;  ///< OUT/<method>/ per run, tables and plots in OUT/
   std::size_t first_frame = 0;
   std::size_t end_frame = std::numeric_limits<std::size_t>::max();
+  std::size_t stride = 1;  ///< every N-th frame of the input (RunRequest::stride)
   std::optional<double> max_drift_pct;
   std::string baseline;
   std::string sequence;  ///< baseline section; default: the input folder's name

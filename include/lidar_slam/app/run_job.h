@@ -16,6 +16,7 @@ struct RunRequest {
   std::string times_file;       ///< optional explicit frame times
   std::size_t first_frame = 0;  ///< --frames A:B (B exclusive)
   std::size_t end_frame = std::numeric_limits<std::size_t>::max();
+  std::size_t stride = 1;    ///< --stride N: every N-th frame on disk; --frames counts kept ones
   bool force = false;        ///< allow writing into an existing results folder
   bool save_map = false;     ///< write map.pcd
   bool quiet = false;        ///< no progress bar

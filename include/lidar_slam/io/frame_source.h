@@ -16,6 +16,9 @@ struct FrameSourceOptions {
   std::string times_file;
   /// Used when no time source is found: frame i is at i * scan_period.
   double scan_period = 0.1;
+  /// Keep every stride-th frame (0, N, 2N, ...) of the sequence, with its own time: a 10 Hz
+  /// drive read at stride 5 is the same drive sensed at 2 Hz. 1 keeps every frame.
+  std::size_t stride = 1;
 };
 
 /// Accepts: a folder of .bin or .pcd files; a KITTI raw drive folder (velodyne_points/data/);
@@ -27,6 +30,8 @@ struct FrameSourceOptions {
 /// times are input errors at their line (the file must be fixed, not guessed around).
 /// A recording file (see open_recording_frames: a Velodyne .pcap) is read through its own
 /// reader, which sets the times; paths() then holds the frames' names.
+/// With a stride, the times are read and checked for the whole sequence and then thinned,
+/// so frame i of the source is frame i * stride on disk; size() counts the kept frames.
 class FrameSource {
  public:
   static FrameSource open(const std::string& input, const FrameSourceOptions& options = {});
@@ -46,6 +51,8 @@ class FrameSource {
   const std::string& calib_dir() const { return calib_dir_; }
   /// The folder the frames live in.
   const std::string& frames_dir() const { return frames_dir_; }
+  /// Every stride-th frame on disk is kept (FrameSourceOptions::stride).
+  std::size_t stride() const { return stride_; }
 
   /// Reads frame i (stamp and index filled in). Throws an input Error on bad data.
   Scan read(std::size_t i) const;
@@ -53,12 +60,15 @@ class FrameSource {
   void read(std::size_t i, Scan& scan) const;
 
  private:
+  static FrameSource open_every_frame(const std::string& input, const FrameSourceOptions& options);
+
   std::vector<std::string> paths_;
   std::vector<double> stamps_;
   std::string time_source_;
   std::string labels_dir_;
   std::string calib_dir_;
   std::string frames_dir_;
+  std::size_t stride_ = 1;
   std::shared_ptr<const RecordingFrames> recording_;  // set for a recording file
 };
 
