@@ -16,12 +16,16 @@ Action add_simulate_command(CLI::App& app) {
     int frames = 0;
     int seed = -1;
     bool force = false;
+    bool no_traffic = false;
   };
   auto args = std::make_shared<Args>();
   sub->add_option("--scenario", args->scenario, "scenario YAML (data_samples/scenarios/)")
       ->required();
   sub->add_option("--out", args->out, "output folder (created)")->required();
   sub->add_flag("--force", args->force, "replace an earlier simulator output in --out");
+  sub->add_flag(
+      "--no-traffic", args->no_traffic,
+      "leave out every road user that is not parked (sets the scenario's traffic: false)");
   sub->add_option("--frames", args->frames, "cut the sequence to N frames (0 = scenario's)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--format", args->format, "frame files: bin (KITTI) or pcd")
@@ -30,7 +34,8 @@ Action add_simulate_command(CLI::App& app) {
       ->check(CLI::Range(0, 2147483647));
   return [args] {
     const auto begin = std::chrono::steady_clock::now();
-    const sim::Scenario scenario = sim::load_scenario(args->scenario);
+    sim::Scenario scenario = sim::load_scenario(args->scenario);
+    if (args->no_traffic) scenario.traffic = false;
     sim::SimulateOptions options;
     options.out_dir = args->out;
     options.frames = args->frames;

@@ -23,6 +23,12 @@ bool is_ground_label(std::uint32_t label) {
   }
 }
 
+bool is_moving_label(std::uint32_t label) {
+  // SemanticKITTI numbers its moving classes 252..259 (255 is moving-motorcyclist).
+  const std::uint32_t id = label & 0xFFFFU;
+  return id >= label_id::kMovingCar && id <= label_id::kMovingOtherVehicle;
+}
+
 std::vector<std::uint32_t> read_labels(const std::string& path) {
   std::error_code ec;
   const std::uintmax_t bytes = std::filesystem::file_size(path, ec);

@@ -65,8 +65,13 @@ LabelScore score_against_labels(const RangeImage& image, const GroundLabels& gro
                                             std::to_string(source) + " but there are only " +
                                             std::to_string(labels.size()) + " labels");
     }
-    const bool truth = is_ground_label(labels[static_cast<std::size_t>(source)]);
+    const std::uint32_t label = labels[static_cast<std::size_t>(source)];
+    const bool truth = is_ground_label(label);
     const bool called = ground.cells[cell] == GroundLabel::kGround;
+    if (is_moving_label(label)) {
+      ++s.moving;
+      if (called) ++s.moving_called_ground;
+    }
     if (called && truth) ++s.true_positive;
     if (called && !truth) ++s.false_positive;
     if (!called && truth) ++s.false_negative;

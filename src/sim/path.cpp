@@ -80,26 +80,54 @@ Path::Path(const PathSpec& spec) {
   }
   length_ = s;
   for (const auto& w : wps) waypoint_speed_.push_back(w.speed >= 0.0 ? w.speed : spec.speed);
+  constant_acceleration_ = spec.speed_change == "time";
+  tabulate(wps);
+}
 
+void Path::tabulate(const std::vector<WaypointSpec>& wps) {
   // s(t): midpoint integration of ds/dt = v(s), fine enough that the tabulated motion is the
-  // ground truth to well below a millimetre.
+  // ground truth to well below a millimetre. The march stops exactly at each waypoint with a
+  // wait, which is two samples at the same distance; elsewhere it runs straight through, so
+  // paths without waits tabulate as they always did.
   double t = 0.0;
   double dist = 0.0;
   times_.push_back(0.0);
   distances_.push_back(0.0);
-  while (dist < length_) {
-    const double v_mid = speed_at(dist + 0.5 * kTimeStep * speed_at(dist));
-    const double next = dist + kTimeStep * v_mid;
-    if (next >= length_) {
-      t += kTimeStep * (length_ - dist) / (next - dist);
-      dist = length_;
-    } else {
-      t += kTimeStep;
-      dist = next;
-    }
+  auto dwell = [&](std::size_t i) {
+    if (wps[i].wait <= 0.0) return;
+    dwells_.push_back({t, t + wps[i].wait});
+    t += wps[i].wait;
     times_.push_back(t);
     distances_.push_back(dist);
+  };
+  dwell(0);
+  for (std::size_t i = 1; i < wps.size(); ++i) {
+    const bool last = i + 1 == wps.size();
+    if (!last && wps[i].wait <= 0.0) continue;
+    const double target = last ? length_ : waypoint_s_[i];
+    while (dist < target) {
+      const double v_mid = speed_at(dist + 0.5 * kTimeStep * speed_at(dist));
+      const double next = dist + kTimeStep * v_mid;
+      if (next >= target) {
+        t += kTimeStep * (target - dist) / (next - dist);
+        dist = target;
+      } else {
+        t += kTimeStep;
+        dist = next;
+      }
+      times_.push_back(t);
+      distances_.push_back(dist);
+    }
+    dwell(i);
   }
+}
+
+bool Path::standing_at(double t) const {
+  if (t <= 0.0 || t >= times_.back()) return true;
+  for (const auto& [from, to] : dwells_) {
+    if (t >= from && t < to) return true;
+  }
+  return false;
 }
 
 double Path::speed_at(double s) const {
@@ -110,7 +138,10 @@ double Path::speed_at(double s) const {
       waypoint_s_.size() - 2);
   const double span = waypoint_s_[i + 1] - waypoint_s_[i];
   const double f = span > 0.0 ? std::clamp((s - waypoint_s_[i]) / span, 0.0, 1.0) : 0.0;
-  const double v = waypoint_speed_[i] + f * (waypoint_speed_[i + 1] - waypoint_speed_[i]);
+  const double v0 = waypoint_speed_[i], v1 = waypoint_speed_[i + 1];
+  // Constant acceleration makes v^2 linear in distance.
+  const double v =
+      constant_acceleration_ ? std::sqrt(v0 * v0 + f * (v1 * v1 - v0 * v0)) : v0 + f * (v1 - v0);
   return std::max(v, kMinSpeed);
 }
 

@@ -141,6 +141,52 @@ void check_scenario(const Scenario& s, const std::string& name) {
   }
 }
 
+/// Line of root[keys...] (a key or a list index per step), or of the deepest node found.
+std::int64_t line_at(const YAML::Node& root, const std::vector<std::string>& keys) {
+  YAML::Node node = root;
+  std::int64_t line = line_of(root);
+  for (const std::string& key : keys) {
+    YAML::Node next;
+    if (node.IsSequence()) {
+      next = node[static_cast<std::size_t>(std::stoul(key))];
+    } else if (node.IsMap()) {
+      next = node[key];
+    }
+    if (!next) break;
+    node = next;
+    line = line_of(node);
+  }
+  return line;
+}
+
+/// A road user's route must make a Path (two distinct points at least); reported at the
+/// line of the road user or of the offending waypoint.
+void check_road_users(const Scenario& s, const YAML::Node& root, const std::string& name) {
+  for (std::size_t i = 0; i < s.objects.road_users.size(); ++i) {
+    const std::string index = std::to_string(i);
+    const std::string where = "objects.road_users[" + index + "]";
+    const std::vector<WaypointSpec>& wps = s.objects.road_users[i].path.waypoints;
+    if (wps.size() < 2) {
+      throw_input_error(name, line_at(root, {"objects", "road_users", index}),
+                        where +
+                            ".path.waypoints needs at least two points (a parked one faces "
+                            "from the first to the second)");
+    }
+    for (std::size_t k = 1; k < wps.size(); ++k) {
+      if (std::hypot(wps[k].x - wps[k - 1].x, wps[k].y - wps[k - 1].y) < 1e-6) {
+        const std::string wk = std::to_string(k);
+        throw_input_error(name,
+                          line_at(root, {"objects", "road_users", index, "path", "waypoints", wk}),
+                          where + ".path.waypoints[" + wk + "] repeats the previous point");
+      }
+    }
+  }
+  if (s.objects.road_users.size() > 65535) {
+    throw_input_error(name, line_at(root, {"objects", "road_users"}),
+                      "more than 65535 road users (the label's instance id has 16 bits)");
+  }
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& name) {
@@ -158,6 +204,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& name) {
   visit(reader, scenario);
   reader.reject_unknown();
   check_scenario(scenario, name);
+  check_road_users(scenario, root, name);
   return scenario;
 }
 

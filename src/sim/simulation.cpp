@@ -42,7 +42,8 @@ Trajectory Simulation::ground_truth(int frames) const {
 LidarFrame Simulation::frame(int k, std::uint64_t seed) const {
   Rng rng(mix_seed(seed, static_cast<std::uint64_t>(k)));
   const double t0 = frame_time(k);
-  return lidar_->scan([&](double tau) { return motion_->vehicle_pose(t0 + tau) * mount_; }, rng);
+  return lidar_->scan([&](double tau) { return motion_->vehicle_pose(t0 + tau) * mount_; }, t0,
+                      rng);
 }
 
 Eigen::Vector3d Simulation::antenna_at(double t) const {

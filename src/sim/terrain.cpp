@@ -297,4 +297,17 @@ double Terrain::intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d, do
   return -1.0;
 }
 
+double lowest_ground(const Terrain& terrain, double x, double y, double half_l, double half_w,
+                     double yaw) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  double low = terrain.height(x, y);
+  for (double a : {-1.0, 1.0}) {
+    for (double b : {-1.0, 1.0}) {
+      const double lx = a * half_l, ly = b * half_w;
+      low = std::min(low, terrain.height(x + c * lx - s * ly, y + s * lx + c * ly));
+    }
+  }
+  return low;
+}
+
 }  // namespace lidar_slam::sim

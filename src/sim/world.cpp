@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "lidar_slam/io/labels.h"
+#include "lidar_slam/sim/body_shapes.h"
 #include "lidar_slam/sim/random.h"
 
 namespace lidar_slam::sim {
@@ -24,27 +25,13 @@ std::uint32_t box_label(const std::string& name) {
   return label_id::kBuilding;
 }
 
-/// Lowest ground under a footprint (its corners and centre), where a solid's base goes.
-double ground_under(const Terrain& terrain, double x, double y, double half_l, double half_w,
-                    double yaw) {
-  const double c = std::cos(yaw), s = std::sin(yaw);
-  double low = terrain.height(x, y);
-  for (double a : {-1.0, 1.0}) {
-    for (double b : {-1.0, 1.0}) {
-      const double lx = a * half_l, ly = b * half_w;
-      low = std::min(low, terrain.height(x + c * lx - s * ly, y + s * lx + c * ly));
-    }
-  }
-  return low;
-}
-
 class Builder {
  public:
   Builder(World& world, std::uint64_t seed) : world_(world), rng_(mix_seed(seed, 0x3057)) {}
 
   void box(double x, double y, double z, double length, double width, double height, double yaw,
            std::uint32_t label) {
-    const double ground = ground_under(world_.terrain, x, y, length / 2, width / 2, yaw);
+    const double ground = lowest_ground(world_.terrain, x, y, length / 2, width / 2, yaw);
     // A box on the ground sinks into it; a raised one (z > 0) hangs where it is told.
     const double sink = z > 0.0 ? 0.0 : kSink;
     add(make_box(x, y, ground + z - sink, {length, width, height + sink}, yaw, label));
@@ -57,7 +44,7 @@ class Builder {
   }
 
   void pole(double x, double y, double radius, double height) {
-    const double base = ground_under(world_.terrain, x, y, radius, radius, 0.0) - kSink;
+    const double base = lowest_ground(world_.terrain, x, y, radius, radius, 0.0) - kSink;
     add(make_cylinder(x, y, base, base + kSink + height, radius, label_id::kPole));
   }
 
@@ -92,16 +79,15 @@ class Builder {
     }
   }
 
-  /// Body and cabin of a 4.4 m x 1.8 m x 1.6 m car.
+  /// A parked car: the same body as a road user of kind car.
   void car(const CarSpec& c) {
     const double yaw = c.yaw_deg * kDeg;
-    const double base = ground_under(world_.terrain, c.x, c.y, 2.2, 0.9, yaw);
-    add(make_box(c.x, c.y, base + 0.3, {4.4, 1.8, 0.8}, yaw, label_id::kCar));
-    const double back = -0.3;
-    add(make_box(c.x + back * std::cos(yaw), c.y + back * std::sin(yaw), base + 1.1,
-                 {2.4, 1.6, 0.5}, yaw, label_id::kCar));
-    // The wheels: a block between the body and the ground, so the car does not float.
-    add(make_box(c.x, c.y, base - kSink, {3.6, 1.6, 0.3 + kSink}, yaw, label_id::kCar));
+    const Body& body = body_of("car");
+    const double base =
+        lowest_ground(world_.terrain, c.x, c.y, body.half_length, body.half_width, yaw);
+    for (const BodyPart& part : body.parts) {
+      add(place_part(part, c.x, c.y, base, yaw, label_id::kCar));
+    }
   }
 
   void ceiling(const CeilingSpec& c) {
@@ -154,7 +140,8 @@ class Builder {
 }  // namespace
 
 World build_world(const Scenario& scenario, const Path& path) {
-  World world{Terrain(scenario.terrain, path, scenario.sensor.max_range + kMarginBeyondRange), {}};
+  World world{
+      Terrain(scenario.terrain, path, scenario.sensor.max_range + kMarginBeyondRange), {}, {}};
   Builder b(world, static_cast<std::uint64_t>(scenario.world_seed));
   const ObjectsSpec& o = scenario.objects;
   for (const BoxSpec& x : o.boxes) {
@@ -167,6 +154,11 @@ World build_world(const Scenario& scenario, const Path& path) {
   for (const CeilingSpec& c : o.ceilings) b.ceiling(c);
   for (const TableSpec& t : o.tables) b.table(t);
   for (const ScatterSpec& s : o.scatter) b.scatter(s, path);
+  for (std::size_t k = 0; k < o.road_users.size(); ++k) {
+    const RoadUserSpec& u = o.road_users[k];
+    // The instance id stays the index in the scenario, with or without traffic.
+    if (scenario.traffic || u.parked) world.road_users.emplace_back(u, k + 1);
+  }
   return world;
 }
 

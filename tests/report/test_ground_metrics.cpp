@@ -52,6 +52,34 @@ TEST(GroundMetrics, PrecisionRecallF1KnownCounts) {
   EXPECT_DOUBLE_EQ(s.f1, 4.0 / 7.0);
 }
 
+TEST(GroundMetrics, MovingPointsAreNonGroundAndCountedWhenCalledGround) {
+  // Truth: moving car, moving truck (instance 3), road, parked car, moving person; called
+  // ground: 1 0 1 1 1. Two of the three moving points were called ground.
+  const RangeImage image = image_of(std::vector<Eigen::Vector3f>(5, Eigen::Vector3f(5, 0, -1)));
+  const std::vector<std::uint32_t> labels = {label_id::kMovingCar,
+                                             label_id::kMovingTruck | (3U << 16), label_id::kRoad,
+                                             label_id::kCar, label_id::kMovingPerson};
+  const LabelScore s =
+      score_against_labels(image, labels_of({true, false, true, true, true}), labels);
+  EXPECT_EQ(s.moving, 3U);
+  EXPECT_EQ(s.moving_called_ground, 2U);
+  EXPECT_EQ(s.true_positive, 1U);
+  EXPECT_EQ(s.false_positive, 3U) << "moving points called ground are false positives";
+  EXPECT_EQ(s.true_negative, 1U);
+  FrameGroundScore f;
+  f.method = "m";
+  f.labelled = true;
+  f.label = s;
+  const std::vector<MethodGroundSummary> summary = summarize_ground({f, f});
+  EXPECT_EQ(summary[0].pooled.moving, 6U);
+  EXPECT_EQ(summary[0].pooled.moving_called_ground, 4U);
+  EXPECT_NE(ground_table_markdown(summary).find("| 6 | 4 (66.67 %) |"), std::string::npos)
+      << ground_table_markdown(summary);
+  const auto json = nlohmann::json::parse(ground_table_json(summary, {f}));
+  EXPECT_EQ(json["methods"][0]["pooled"]["moving_called_ground"], 4);
+  EXPECT_EQ(json["frames"][0]["moving_points"], 3);
+}
+
 TEST(GroundMetrics, UndefinedScoresAreNaN) {
   const RangeImage image = image_of({{5, 0, -1}});
   const LabelScore s = score_against_labels(image, labels_of({false}), {label_id::kCar});

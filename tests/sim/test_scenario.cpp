@@ -28,7 +28,8 @@ std::pair<std::int64_t, std::string> parse_error(const std::string& text) {
 }
 
 TEST(Scenario, SampleScenariosLoad) {
-  for (const char* name : {"demo", "campus_slopes", "indoor_corridor", "offroad_atv"}) {
+  for (const char* name : {"demo", "campus_slopes", "indoor_corridor", "offroad_atv",
+                           "urban_traffic", "urban_traffic_vlp16", "highway_alongside"}) {
     const Scenario s = test::load_sample(name);
     EXPECT_EQ(s.name, name);
     EXPECT_GE(s.path.waypoints.size(), 2U) << name;
@@ -112,13 +113,15 @@ TEST(Scenario, MissingFileIsInputError) {
 }
 
 TEST(Scenario, DumpParsesBackToTheSameScenario) {
-  for (const char* name : {"demo", "campus_slopes", "indoor_corridor", "offroad_atv"}) {
+  for (const char* name : {"demo", "campus_slopes", "indoor_corridor", "offroad_atv",
+                           "urban_traffic", "urban_traffic_vlp16", "highway_alongside"}) {
     const Scenario s = test::load_sample(name);
     const std::string dumped = dump_scenario(s);
     const Scenario again = parse_scenario(dumped, "dumped.yaml");
     EXPECT_EQ(dump_scenario(again), dumped) << name;
     EXPECT_EQ(again.objects.boxes.size(), s.objects.boxes.size());
     EXPECT_EQ(again.gps.float_stretches.size(), s.gps.float_stretches.size());
+    EXPECT_EQ(again.objects.road_users.size(), s.objects.road_users.size());
   }
 }
 

@@ -15,6 +15,9 @@ namespace lidar_slam {
 /// or nothing to find).
 struct LabelScore {
   std::size_t true_positive = 0, false_positive = 0, false_negative = 0, true_negative = 0;
+  /// Cells whose label is a SemanticKITTI moving class (non-ground, so they are also counted
+  /// above), and how many of those the method called ground.
+  std::size_t moving = 0, moving_called_ground = 0;
   double precision = 0, recall = 0, f1 = 0;
 };
 

@@ -2,6 +2,7 @@
 // The horizontal route of the vehicle: straight legs joined by circular turns, walked with a
 // speed that varies linearly with distance between waypoints.
 #include <Eigen/Core>
+#include <utility>
 #include <vector>
 
 #include "lidar_slam/sim/scenario.h"
@@ -33,6 +34,9 @@ class Path {
   double distance_to(const Eigen::Vector2d& xy) const;
   /// Distance along the route where waypoint i is passed (the middle of its turn).
   double waypoint_distance(std::size_t i) const { return waypoint_s_[i]; }
+  /// True while the route is not being walked at time t: before it starts (t <= 0), during a
+  /// waypoint's wait, and from the end of the route on.
+  bool standing_at(double t) const;
 
  private:
   struct Piece {
@@ -44,10 +48,13 @@ class Path {
     double radius = 0.0, angle0 = 0.0, turn = 0.0;     ///< arc; turn > 0 = to the left
   };
   PathPoint point_on(const Piece& piece, double ds) const;
+  void tabulate(const std::vector<WaypointSpec>& waypoints);
 
   std::vector<Piece> pieces_;
   std::vector<double> waypoint_s_;
   std::vector<double> waypoint_speed_;
+  bool constant_acceleration_ = false;             // speed_change: time
+  std::vector<std::pair<double, double>> dwells_;  // [from, to) seconds of each wait
   double length_ = 0.0;
   // s(t) sampled every kTimeStep seconds by integrating the speed profile.
   std::vector<double> times_;

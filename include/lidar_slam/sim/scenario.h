@@ -60,6 +60,7 @@ void visit(V& v, VehicleSpec& o) {
 struct WaypointSpec {
   double x = 0.0, y = 0.0;  ///< metres, world (ENU) frame
   double speed = -1.0;      ///< m/s at this waypoint; negative = the path's default speed
+  double wait = 0.0;        ///< seconds standing still at this waypoint (a stop at a light)
 };
 
 template <class V>
@@ -67,13 +68,23 @@ void visit(V& v, WaypointSpec& o) {
   v.field("x", o.x, "metres east");
   v.field("y", o.y, "metres north");
   v.field("speed", o.speed, "m/s here, negative = path default", -1.0, 100.0);
+  v.field("wait", o.wait, "seconds standing still here", 0.0, 1e6);
+}
+
+inline const std::vector<std::string>& speed_change_names() {
+  static const std::vector<std::string> names{"distance", "time"};
+  return names;
 }
 
 /// A polyline through the waypoints with circular turns of `turn_radius` at the inner
-/// waypoints; speed varies linearly with distance between waypoints.
+/// waypoints; between waypoints the speed varies linearly with distance, or with time
+/// (constant acceleration, how a car brakes to a stop).
 struct PathSpec {
   double speed = 1.5;        ///< m/s
   double turn_radius = 3.0;  ///< metres, 0 = sharp corners
+  /// distance: speed linear in distance between waypoints; time: linear in time (constant
+  /// acceleration, so speed 0 at a waypoint is a clean stop instead of a long crawl).
+  std::string speed_change = "distance";
   std::vector<WaypointSpec> waypoints;
 };
 
@@ -81,6 +92,8 @@ template <class V>
 void visit(V& v, PathSpec& o) {
   v.field("speed", o.speed, "default m/s", 0.05, 100.0);
   v.field("turn_radius", o.turn_radius, "metres of the turns at inner waypoints", 0.0, 1000.0);
+  v.choice("speed_change", o.speed_change, "distance | time (constant acceleration)",
+           speed_change_names());
   v.list("waypoints", o.waypoints, "at least two points the path goes through");
 }
 
@@ -287,6 +300,31 @@ void visit(V& v, ScatterSpec& o) {
   v.field("size_max", o.size_max, "metres", 0.05, 100.0);
 }
 
+inline const std::vector<std::string>& road_user_kinds() {
+  static const std::vector<std::string> names{"car", "truck", "bus", "pedestrian", "cyclist"};
+  return names;
+}
+
+/// Another road user with its own path and speeds. It is at its first waypoint at `start`
+/// seconds of sequence time (negative: it set off before the first frame), faces along its
+/// path and stays at the last waypoint once there. Its points are labelled with the
+/// SemanticKITTI moving class while it moves and the static class while it stands (waiting,
+/// parked, or at the end of its path); the instance id (high 16 bits) is its index + 1.
+struct RoadUserSpec {
+  std::string kind = "car";  ///< car | truck | bus | pedestrian | cyclist
+  bool parked = false;       ///< stays at the first waypoint, facing the second, all along
+  double start = 0.0;        ///< seconds of sequence time at which it leaves its first waypoint
+  PathSpec path;             ///< waypoints, speeds and waits
+};
+
+template <class V>
+void visit(V& v, RoadUserSpec& o) {
+  v.choice("kind", o.kind, "car | truck | bus | pedestrian | cyclist", road_user_kinds());
+  v.field("parked", o.parked, "never moves (static class)");
+  v.field("start", o.start, "seconds of sequence time at the first waypoint", -1e6, 1e6);
+  v.section("path", o.path, "its route and speeds");
+}
+
 struct ObjectsSpec {
   std::vector<BoxSpec> boxes;
   std::vector<WallSpec> walls;
@@ -296,6 +334,7 @@ struct ObjectsSpec {
   std::vector<CeilingSpec> ceilings;
   std::vector<TableSpec> tables;
   std::vector<ScatterSpec> scatter;
+  std::vector<RoadUserSpec> road_users;
 };
 
 template <class V>
@@ -308,6 +347,7 @@ void visit(V& v, ObjectsSpec& o) {
   v.list("ceilings", o.ceilings, "ceiling slabs");
   v.list("tables", o.tables, "tables");
   v.list("scatter", o.scatter, "randomly placed bushes, trees or poles");
+  v.list("road_users", o.road_users, "cars, trucks, buses, pedestrians, cyclists");
 }
 
 /// Seconds from the start of the sequence.
@@ -369,6 +409,9 @@ struct Scenario {
   int world_seed = 1;  ///< placement of scattered objects and tree crowns
   int frames = 0;      ///< default frame count; 0 = until the end of the path
   std::string start_time = "2024-05-01 12:00:00";  ///< UTC of the first frame
+  /// false: every road user that is not parked is left out (same scene, no traffic), so
+  /// runs with and without traffic can be compared; `simulate --no-traffic` sets it.
+  bool traffic = true;
   SensorSpec sensor;
   VehicleSpec vehicle;
   PathSpec path;
@@ -384,6 +427,7 @@ void visit(V& v, Scenario& o) {
   v.field("world_seed", o.world_seed, "seed of scattered objects", 0.0, 2147483647.0);
   v.field("frames", o.frames, "default frame count, 0 = whole path", 0.0, 1e7);
   v.field("start_time", o.start_time, "UTC date-time of the first frame");
+  v.field("traffic", o.traffic, "false = leave out every road user that is not parked");
   v.section("sensor", o.sensor, "simulated LiDAR");
   v.section("vehicle", o.vehicle, "vehicle body");
   v.section("path", o.path, "ego motion");

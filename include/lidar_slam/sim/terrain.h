@@ -57,4 +57,9 @@ class Terrain {
   double min_h_ = 0.0, max_h_ = 0.0, max_gradient_ = 0.0;
 };
 
+/// Lowest ground under a footprint (its corners and centre; half sizes along and across a
+/// heading of yaw radians): where a solid standing there has its base.
+double lowest_ground(const Terrain& terrain, double x, double y, double half_l, double half_w,
+                     double yaw);
+
 }  // namespace lidar_slam::sim
