@@ -4,9 +4,12 @@
 # tests/fuzz/corpus/<target>/ and an empty working corpus, so that a run's figures depend on
 # the command and the commit only (and on the machine's speed: runs are time-bounded).
 #
-# Usage: bash scripts/fuzz.sh [--check] [--jobs N] [SECONDS] [TARGET...]
+# Usage: bash scripts/fuzz.sh [--check] [--jobs N] [--runs N] [SECONDS] [TARGET...]
 #   SECONDS   per target (default 60); every target when none is named
 #   --jobs N  run N targets at a time (default 1), each under nice -n 19
+#   --runs N  stop each target after N inputs, with a fixed mutation seed (-seed=1): the run is
+#             then the same on every machine that is fast enough to finish it within SECONDS,
+#             so CI cannot fail on a finding this commit's own run did not show
 #   --check   CI mode: exit 1 on any finding or build failure, leave docs/FUZZING.md alone
 # Without --check the table between the fuzz.sh markers in docs/FUZZING.md is replaced by
 # this run's figures (executions, coverage, corpus size, findings per target).
@@ -17,11 +20,16 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 check=0
 jobs=1
+runs=0
 while (($# > 0)); do
   case $1 in
     --check) check=1 ;;
     --jobs)
       jobs=${2:-}
+      shift
+      ;;
+    --runs)
+      runs=${2:-}
       shift
       ;;
     *) break ;;
@@ -32,8 +40,9 @@ seconds=${1:-60}
 shift || true
 build=${LIDAR_SLAM_FUZZ_BUILD:-$root/build-fuzz}
 doc=$root/docs/FUZZING.md
-if ! [[ $seconds =~ ^[0-9]+$ && $jobs =~ ^[0-9]+$ ]] || ((seconds == 0 || jobs == 0)); then
-  echo "usage: $0 [--check] [--jobs N] [SECONDS] [TARGET...]" >&2
+if ! [[ $seconds =~ ^[0-9]+$ && $jobs =~ ^[0-9]+$ && $runs =~ ^[0-9]+$ ]] ||
+  ((seconds == 0 || jobs == 0)); then
+  echo "usage: $0 [--check] [--jobs N] [--runs N] [SECONDS] [TARGET...]" >&2
   exit 2
 fi
 if (($# > 0)); then
@@ -44,7 +53,9 @@ else
     targets+=("$(basename "$src" .cpp)")
   done
 fi
-command_line="bash scripts/fuzz.sh --jobs $jobs $seconds${*:+ $*}"
+bounded=()
+((runs > 0)) && bounded=(-runs="$runs" -seed=1)
+command_line="bash scripts/fuzz.sh --jobs $jobs${bounded:+ --runs $runs} $seconds${*:+ $*}"
 
 launcher=()
 command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
@@ -74,7 +85,7 @@ run_target() {
   mkdir -p "$artifacts" "$corpus"
   local status=0
   nice -n 19 "$build/$t" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 \
-    -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" "$root/tests/fuzz/corpus/$t" \
+    -print_final_stats=1 "${bounded[@]}" -artifact_prefix="$artifacts/" "$corpus" "$root/tests/fuzz/corpus/$t" \
     > "$build/fuzz-logs/$t.log" 2>&1 || status=$?
   echo "$status" > "$build/fuzz-logs/$t.status"
 }

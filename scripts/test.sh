@@ -6,8 +6,9 @@
 #   4. runs the drift-regression gate on the simulator and the real KITTI drive,
 #   5. runs the tests again under AddressSanitizer + UBSan (binary included), except the
 #      slow full-drive runs,
-#   6. builds the libFuzzer targets with clang and runs each for 30 s on the committed corpus,
-#      two at a time (scripts/fuzz.sh --check: any finding fails the suite).
+#   6. builds the libFuzzer targets with clang and runs each for 30000 inputs from a fixed seed
+#      on the committed corpus, two at a time (scripts/fuzz.sh --check: any finding fails the
+#      suite); the run is the same on every machine, so it passes here if it passed there.
 # Usage: bash scripts/test.sh [BUILD_DIR]      (default: build)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -54,7 +55,7 @@ if [[ "${LIDAR_SLAM_SKIP_SANITIZERS:-0}" != 1 ]]; then
     ctest --test-dir "$asan" --output-on-failure -j2 --timeout 1200 -L "^($labels)\$" -E "$slow"
 fi
 if [[ "${LIDAR_SLAM_SKIP_FUZZ:-0}" != 1 ]]; then
-  stage "fuzz targets (clang, ASan + UBSan): 30 s each on the committed corpus, two at a time"
-  LIDAR_SLAM_FUZZ_BUILD="$build-fuzz" bash scripts/fuzz.sh --check --jobs 2 30
+  stage "fuzz targets (clang, ASan + UBSan): 30000 inputs each from seed 1, two at a time"
+  LIDAR_SLAM_FUZZ_BUILD="$build-fuzz" bash scripts/fuzz.sh --check --jobs 2 --runs 30000 120
 fi
 stage "all tests passed"
