@@ -3,7 +3,11 @@
 # markers <!-- bench.sh:begin --> and <!-- bench.sh:end --> (the rest of the file is prose).
 #   scripts/bench.sh [BUILD_DIR]     (default: build-bench; Release, benchmarks on)
 # Every Google Benchmark binary built from tests/bench/ runs, then `lidar_slam run` on the real
-# KITTI drive (whole pipeline, one core via taskset) and on a simulated VLP-16 sequence.
+# KITTI drive (whole pipeline, one core via taskset) and on a simulated VLP-16 sequence; then
+# scripts/bench_sequences.sh: drift on every sequence of issue 19 (drive 0005 at stride 1, 2, 5,
+# 10, the scenarios, speed and sensor-rate sweeps) beside KISS-ICP, whose runner it takes from
+# KISS_RUN (default ../kiss_build/kiss_run; skipped with a note when absent), and the two
+# tools' speed ratio from alternating runs on one core.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$here/build-bench}"
@@ -166,3 +170,5 @@ else:
 open(doc, "w").write(text)
 print(f"wrote {doc}")
 PY
+
+bash "$here/scripts/bench_sequences.sh" "$build"
