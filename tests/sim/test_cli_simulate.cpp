@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -87,6 +88,39 @@ TEST_F(CliSimulate, BadScenarioIsExitCode2WithFileAndLine) {
   EXPECT_NE(run.output.find(scenario + ":4"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("unknown key 'path.sped'"), std::string::npos) << run.output;
   EXPECT_FALSE(fs::exists(dir + "/out"));
+}
+
+TEST_F(CliSimulate, BadRoadUserIsExitCode2WithFileAndLine) {
+  const std::string dir = test::fresh_dir("cli_bad_user");
+  fs::create_directories(dir);
+  const std::string scenario = dir + "/bad.yaml";
+  std::ofstream(scenario) << "path:\n  waypoints: [{x: 0.0, y: 0.0}, {x: 5.0, y: 0.0}]\n"
+                             "objects:\n  road_users:\n    - kind: car\n"
+                             "      path: {waypoints: [{x: 1.0, y: 1.0}]}\n";
+  const CommandResult run = run_simulate("--scenario " + scenario + " --out " + dir + "/out");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find(scenario + ":5"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("needs at least two points"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(dir + "/out"));
+}
+
+TEST_F(CliSimulate, NoTrafficIsRecordedInTheResolvedScenario) {
+  const std::string out = test::fresh_dir("cli_no_traffic");
+  const CommandResult run =
+      run_simulate("--scenario " + test::scenario_path("urban_traffic_vlp16") + " --out " + out +
+                   " --frames 1 --no-traffic");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::string resolved = test::read_bytes(out + "/scenario.yaml");
+  EXPECT_NE(resolved.find("\ntraffic: false"), std::string::npos) << resolved;
+  // Without traffic only the parked road users (instances 1..9) are in the labels.
+  std::ifstream labels(out + "/labels/000000.label", std::ios::binary);
+  std::uint32_t label = 0;
+  std::size_t parked = 0;
+  while (labels.read(reinterpret_cast<char*>(&label), sizeof(label))) {
+    EXPECT_LE(label >> 16, 9U);
+    if ((label >> 16) > 0) ++parked;
+  }
+  EXPECT_GT(parked, 100U);
 }
 
 TEST_F(CliSimulate, BadArgumentsAreExitCode2) {
