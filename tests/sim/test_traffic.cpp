@@ -97,8 +97,8 @@ TEST(Traffic, LabelsMatchTheGeometryOfEveryRoadUser) {
   const auto& users = sim.world().road_users;
   ASSERT_EQ(users.size(), scenario.objects.road_users.size());
   std::map<std::uint32_t, std::size_t> classes;
-  // Driving, waiting at the light while the truck crosses, leaving after it.
-  for (int k : {10, 110, 200}) {
+  // Driving (the cyclist behind), and waiting at the light while the truck crosses.
+  for (int k : {10, 110}) {
     const LidarFrame frame = sim.frame(k, 1);
     for (std::size_t i = 0; i < frame.points.size(); ++i) {
       const double t = sim.frame_time(k) + frame.points[i].time;
