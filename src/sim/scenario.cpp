@@ -146,17 +146,46 @@ std::int64_t line_at(const YAML::Node& root, const std::vector<std::string>& key
   YAML::Node node = root;
   std::int64_t line = line_of(root);
   for (const std::string& key : keys) {
-    YAML::Node next;
-    if (node.IsSequence()) {
-      next = node[static_cast<std::size_t>(std::stoul(key))];
-    } else if (node.IsMap()) {
-      next = node[key];
-    }
+    // Looked up through a const node, which never adds a missing key to the tree.
+    const YAML::Node& here = node;
+    if (!here.IsSequence() && !here.IsMap()) break;
+    const YAML::Node next =
+        here.IsSequence() ? here[static_cast<std::size_t>(std::stoul(key))] : here[key];
     if (!next) break;
-    node = next;
+    node.reset(next);  // operator= would overwrite the node in the tree, not rebind it
     line = line_of(node);
   }
   return line;
+}
+
+// A route is tabulated every 2 ms (sim/path.cpp); past this many seconds of driving the
+// table alone would need gigabytes, so such a scenario is refused before any work is done.
+constexpr double kMaxDrivingSeconds = 1e5;
+
+/// Seconds of driving a route can take at most: every leg at the slower of its two speeds,
+/// and never below the 5 cm/s floor of sim/path.cpp (turns only shorten it; waits add no
+/// table rows).
+double driving_seconds_bound(const PathSpec& path) {
+  auto speed = [&](const WaypointSpec& w) {
+    return std::max(w.speed >= 0.0 ? w.speed : path.speed, 0.05);
+  };
+  double seconds = 0.0;
+  for (std::size_t i = 1; i < path.waypoints.size(); ++i) {
+    const WaypointSpec& a = path.waypoints[i - 1];
+    const WaypointSpec& b = path.waypoints[i];
+    seconds += std::hypot(b.x - a.x, b.y - a.y) / std::min(speed(a), speed(b));
+  }
+  return seconds;
+}
+
+void check_driving_time(const PathSpec& path, const std::string& where, const std::string& name,
+                        std::int64_t line) {
+  const double seconds = driving_seconds_bound(path);
+  if (seconds > kMaxDrivingSeconds) {
+    throw_input_error(name, line,
+                      where + " may take up to " + std::to_string(static_cast<long long>(seconds)) +
+                          " s of driving (more than 100000 s); raise its speeds or shorten it");
+  }
 }
 
 /// A road user's route must make a Path (two distinct points at least); reported at the
@@ -180,6 +209,8 @@ void check_road_users(const Scenario& s, const YAML::Node& root, const std::stri
                           where + ".path.waypoints[" + wk + "] repeats the previous point");
       }
     }
+    check_driving_time(s.objects.road_users[i].path, where + ".path", name,
+                       line_at(root, {"objects", "road_users", index, "path"}));
   }
   if (s.objects.road_users.size() > 65535) {
     throw_input_error(name, line_at(root, {"objects", "road_users"}),
@@ -204,6 +235,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& name) {
   visit(reader, scenario);
   reader.reject_unknown();
   check_scenario(scenario, name);
+  check_driving_time(scenario.path, "path", name, line_at(root, {"path"}));
   check_road_users(scenario, root, name);
   return scenario;
 }

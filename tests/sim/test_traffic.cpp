@@ -226,6 +226,25 @@ TEST(Traffic, BadKindOrPathNamesFileAndLine) {
   EXPECT_NE(m4.find("unknown key 'objects.road_users[0].speed'"), std::string::npos) << m4;
 }
 
+TEST(Traffic, RouteTooLongToTabulateIsRefusedAtItsLine) {
+  // 1e6 m at 5 cm/s would be 2e7 s of driving: a 160 GB table at 2 ms a row.
+  const std::string head =
+      "path:\n"
+      "  waypoints: [{x: 0.0, y: 0.0}, {x: 10.0, y: 0.0}]\n"
+      "objects:\n"
+      "  road_users:\n"
+      "    - kind: pedestrian\n";
+  auto [line, message] = parse_error(
+      head + "      path: {speed: 0.05, waypoints: [{x: 0.0, y: 5.0}, {x: 1.0e6, y: 5.0}]}\n");
+  EXPECT_EQ(line, 6);
+  EXPECT_NE(message.find("road_users[0].path may take up to 20000000 s"), std::string::npos)
+      << message;
+  auto [ego_line, ego_message] = parse_error(
+      "name: x\npath:\n  speed: 0.05\n  waypoints: [{x: 0.0, y: 0.0}, {x: 1.0e6, y: 0.0}]\n");
+  EXPECT_EQ(ego_line, 3);
+  EXPECT_NE(ego_message.find("path may take up to"), std::string::npos) << ego_message;
+}
+
 TEST(Path, WaitStandsStillAndConstantAccelerationBrakesToAStop) {
   PathSpec spec;
   spec.turn_radius = 0.0;
