@@ -174,8 +174,10 @@ std::string summarize(const std::string& method, const EvalResult& r) {
   out << method << ": distance " << fixed(r.drift.distance_m, 2) << " m, final drift "
       << with_uncertainty(r.drift.final_drift_m, r.drift_uncertainty.sigma_m, 3) << " m ("
       << with_uncertainty(r.drift.drift_pct, r.drift_uncertainty.sigma_pct, 3) << " %), horizontal "
-      << fixed(r.drift.horizontal_drift_m, 3) << " m, vertical "
-      << fixed(r.drift.vertical_drift_m, 3) << " m, ATE RMSE " << fixed(r.ate.rmse_m, 3) << " m\n";
+      << with_uncertainty(r.drift.horizontal_drift_m, r.drift_uncertainty.horizontal_sigma_m, 3)
+      << " m, vertical "
+      << with_uncertainty(r.drift.vertical_drift_m, r.drift_uncertainty.vertical_sigma_m, 3)
+      << " m, ATE RMSE " << fixed(r.ate.rmse_m, 3) << " m\n";
   out << "  reference " << r.reference_kind << " (" << r.reference_file << "); " << r.frames.size()
       << " of " << r.trajectory_frames << " frames matched";
   for (const auto& [reason, count] : r.association.reasons) out << ", " << count << " " << reason;

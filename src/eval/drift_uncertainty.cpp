@@ -23,9 +23,20 @@ double along_drift(const Eigen::Matrix3d& cov, const Eigen::Vector3d& drift) {
   return std::sqrt(std::max(0.0, eig.eigenvalues().maxCoeff()));
 }
 
-DriftUncertainty make(double sigma_m, double distance_m, const std::string& note) {
+/// 1-sigma of |horizontal drift|, as along_drift in the horizontal plane.
+double along_horizontal(const Eigen::Matrix3d& cov, const Eigen::Vector3d& drift) {
+  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+  h.topLeftCorner<2, 2>() = cov.topLeftCorner<2, 2>();
+  return along_drift(h, Eigen::Vector3d(drift.x(), drift.y(), 0.0));
+}
+
+DriftUncertainty make(const Eigen::Matrix3d& cov, const Eigen::Vector3d& drift, double distance_m,
+                      const std::string& note) {
+  const double sigma_m = along_drift(cov, drift);
   DriftUncertainty u;
   u.sigma_m = sigma_m;
+  u.horizontal_sigma_m = along_horizontal(cov, drift);
+  u.vertical_sigma_m = std::sqrt(std::max(0.0, cov(2, 2)));
   u.sigma_pct = distance_m > 0.0 ? 100.0 * sigma_m / distance_m : 0.0;
   u.note = note;
   return u;
@@ -56,14 +67,14 @@ DriftUncertainty drift_uncertainty(const StartAttitude& a, const Eigen::Vector3d
       "over the window, propagated to first order";
   if (a.constrained_sigma_rad > 0.0)
     note += ", with the bound on the unobservable " + a.unobservable;
-  return make(along_drift(cov, drift), distance_m, note);
+  return make(cov, drift, distance_m, note);
 }
 
 DriftUncertainty drift_uncertainty_fixed(const Eigen::Matrix3d& start_noise,
                                          const Eigen::Matrix3d& end_noise,
                                          const Eigen::Vector3d& drift, double distance_m) {
   const Eigen::Matrix3d cov = start_noise + end_noise;
-  return make(along_drift(cov, drift), distance_m,
+  return make(cov, drift, distance_m,
               cov.isZero() ? "exact reference: no stated uncertainty"
                            : "reference noise at the start and end fixes");
 }

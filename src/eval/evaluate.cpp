@@ -1,6 +1,8 @@
 #include "lidar_slam/eval/evaluate.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "lidar_slam/common/error.h"
@@ -38,6 +40,53 @@ Alignment align_start(const StartAttitude& start, const Eigen::Vector3d& est0,
   return a;
 }
 
+/// The trajectory's largest drift rate from the start under the start attitude `a`: max over
+/// the frames past its window of |aligned estimate - reference| / path length. Past the window,
+/// so the fit has not absorbed it; the largest, so a path that comes back does not hide it.
+double measured_drift_rate(const std::vector<Eigen::Vector3d>& est,
+                           const std::vector<Eigen::Vector3d>& ref, const StartAttitude& a) {
+  const std::vector<double> s = cumulative_distance(ref);
+  double rate = 0.0;
+  for (std::size_t k = 1; k < est.size(); ++k) {
+    if (s[k] <= a.window_m) continue;
+    const Eigen::Vector3d d = a.rotation * (est[k] - est[0]) - (ref[k] - ref[0]);
+    rate = std::max(rate, d.norm() / s[k]);
+  }
+  return rate;
+}
+
+StartAttitude fit_start_attitude(const std::vector<AttitudeFix>& fixes,
+                                 const Eigen::Matrix3d& first, const EvalSettings& settings,
+                                 const StartAttitudeOptions& o) {
+  return settings.given_attitude ? given_start_attitude(*settings.given_attitude, fixes, first, o)
+                                 : estimate_start_attitude(fixes, first, o);
+}
+
+/// Two passes: the first assumes the trajectory's error over the window is
+/// estimate_error_fraction of the path (the a priori figure), the second takes it as the drift
+/// rate that first alignment measures, since that error is what the fit cannot tell from a
+/// rotation and what sets the stated uncertainty.
+StartAttitude start_attitude_of(const std::vector<MatchedFrame>& matched,
+                                const std::vector<Eigen::Vector3d>& est,
+                                const std::vector<Eigen::Vector3d>& ref,
+                                const EvalSettings& settings) {
+  const auto fixes = attitude_fixes(matched, est, ref);
+  const Eigen::Matrix3d first = matched.front().estimate.rotation();
+  const StartAttitude prior = fit_start_attitude(fixes, first, settings, settings.start_attitude);
+  if (prior.source == "given" || !settings.start_attitude.measure_error_fraction) return prior;
+  StartAttitudeOptions measured = settings.start_attitude;
+  measured.estimate_error_fraction = measured_drift_rate(est, ref, prior);
+  StartAttitude a = fit_start_attitude(fixes, first, settings, measured);
+  char text[200];
+  std::snprintf(text, sizeof(text),
+                "; the trajectory's own error over the window taken as its measured drift rate, "
+                "%.3f %% of the path (a first pass assumed %.3f %%)",
+                100.0 * measured.estimate_error_fraction,
+                100.0 * settings.start_attitude.estimate_error_fraction);
+  a.detail += text;
+  return a;
+}
+
 Alignment fit(const std::vector<MatchedFrame>& matched, const std::vector<Eigen::Vector3d>& est,
               const std::vector<Eigen::Vector3d>& ref, AlignMode mode, const Reference& reference,
               const EvalSettings& settings, std::optional<StartAttitude>& start) {
@@ -51,15 +100,9 @@ Alignment fit(const std::vector<MatchedFrame>& matched, const std::vector<Eigen:
       start = reference_start_attitude(matched.front().reference.pose().rotation(), reference.kind);
       return align_origin(matched.front().estimate, matched.front().reference.pose());
     }
-    case AlignMode::kStartAttitude: {
-      const auto fixes = attitude_fixes(matched, est, ref);
-      const Eigen::Matrix3d first = matched.front().estimate.rotation();
-      start = settings.given_attitude
-                  ? given_start_attitude(*settings.given_attitude, fixes, first,
-                                         settings.start_attitude)
-                  : estimate_start_attitude(fixes, first, settings.start_attitude);
+    case AlignMode::kStartAttitude:
+      start = start_attitude_of(matched, est, ref, settings);
       return align_start(*start, est.front(), ref.front());
-    }
     case AlignMode::kFirstMetres:
       return align_first_metres(est, ref, settings.first_metres);
     case AlignMode::kSe3:
@@ -93,6 +136,15 @@ DriftUncertainty uncertainty_of(const EvalResult& r, const ReferenceSample& firs
                              r.drift.distance_m);
   }
   if (r.alignment.mode == AlignMode::kOrigin) {
+    if (r.reference_kind == "oxts-ins" && last.accuracy_m >= 0.0) {
+      // The integrated path starts on its first fix, so only its end carries an error.
+      const double h = last.accuracy_m;
+      const Eigen::Matrix3d end = h * h * Eigen::Matrix3d::Identity();
+      DriftUncertainty u =
+          drift_uncertainty_fixed(Eigen::Matrix3d::Zero(), end, drift, r.drift.distance_m);
+      u.note = r.reference_accuracy_note;
+      return u;
+    }
     if (!first.has_fix) {
       return drift_uncertainty_fixed(Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero(), drift,
                                      r.drift.distance_m);
@@ -115,6 +167,16 @@ void describe_accuracy(EvalResult& r) {
   note << std::fixed;
   if (r.reference_kind == "poses") {
     note << "ground-truth poses: no stated uncertainty";
+  } else if (!r.reference_accuracy_note.empty() && a >= 0.0 && b >= 0.0) {
+    r.reference_uncertainty_m = b;  // a path pinned at its start: the end's error alone
+    r.drift_within_uncertainty = r.drift.final_drift_m < b;
+    note << "reference accuracy " << a << " m at start, " << b << " m at end ("
+         << r.reference_accuracy_note << ")";
+    if (r.drift_within_uncertainty) {
+      note << ": the final drift of " << r.drift.final_drift_m
+           << " m is below the reference's own uncertainty, so it cannot be told from "
+              "reference error";
+    }
   } else if (a < 0.0 || b < 0.0) {
     note << "the log states no position accuracy (fix " << r.accuracy_start.fix << " / "
          << r.accuracy_end.fix;
@@ -151,6 +213,7 @@ EvalResult evaluate(const Trajectory& trajectory, const Reference& given,
   r.reference_file = reference.file;
   r.reference_has_orientation = reference.has_orientation;
   r.reference_body_note = reference.body_note;
+  r.reference_accuracy_note = reference.accuracy_note;
   r.trajectory_frames = trajectory.size();
   r.association = associate(trajectory, reference, settings.association);
   const auto& matched = r.association.matched;

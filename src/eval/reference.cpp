@@ -1,6 +1,7 @@
 #include "lidar_slam/eval/reference.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "lidar_slam/common/error.h"
 
@@ -65,13 +66,33 @@ Reference oxts_ins_reference(const GpsLog& log) {
   Reference ref = oxts_gps_reference(log);
   ref.kind = "oxts-ins";
   Eigen::Vector3d position = log.fixes.front().enu;
+  double accuracy = 0.0, independent = 0.0;  // summed as correlated; root-sum-square
+  bool stated = true;
   for (std::size_t i = 0; i < log.fixes.size(); ++i) {
     if (i > 0) {
-      const double dt = log.fixes[i].stamp - log.fixes[i - 1].stamp;
-      position += 0.5 * dt * (enu_velocity(log.fixes[i - 1]) + enu_velocity(log.fixes[i]));
+      const GpsFix &a = log.fixes[i - 1], &b = log.fixes[i];
+      const double dt = b.stamp - a.stamp;
+      position += 0.5 * dt * (enu_velocity(a) + enu_velocity(b));
+      stated = stated && a.velocity_accuracy_mps >= 0.0 && b.velocity_accuracy_mps >= 0.0;
+      const double step = 0.5 * dt * (a.velocity_accuracy_mps + b.velocity_accuracy_mps);
+      accuracy += step;
+      independent += step * step;
     }
     ref.samples[i].position = position;
+    // The fix's pos_accuracy is not this path's: its error is the integrated velocity error,
+    // 0 at the pinned start. Summed as 1-sigmas (errors fully correlated, as a Kalman filter's
+    // are over seconds), which bounds it whatever their correlation.
+    ref.samples[i].accuracy_m = stated ? accuracy : -1.0;
   }
+  if (!stated) return ref;
+  char text[320];
+  std::snprintf(text, sizeof(text),
+                "the INS path's error: OXTS vel_accuracy (north/east) integrated from the start "
+                "as fully correlated, %.3f m at the end (%.3f m were the errors independent from "
+                "record to record; the record does not say which); vertical taken as the "
+                "horizontal, heading error not in the record",
+                accuracy, std::sqrt(independent));
+  ref.accuracy_note = text;
   return ref;
 }
 

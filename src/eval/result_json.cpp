@@ -36,6 +36,7 @@ nlohmann::ordered_json start_attitude_json(const StartAttitude& a) {
   j["yaw"] = angle_json(a.yaw);
   j["window_m"] = a.window_m;
   j["window_frames"] = a.window_frames;
+  j["trajectory_error_fraction"] = a.error_fraction;
   j["unobservable"] = a.unobservable.empty() ? nlohmann::ordered_json(nullptr)
                                              : nlohmann::ordered_json(a.unobservable);
   j["unobservable_bound_deg"] = a.constrained_sigma_rad * 180.0 / M_PI;
@@ -55,7 +56,9 @@ nlohmann::ordered_json result_to_json(const EvalResult& r) {
   j["drift_pct_uncertainty"] = sigma_json(r.drift_uncertainty.sigma_pct);
   j["drift_uncertainty_note"] = r.drift_uncertainty.note;
   j["horizontal_drift_m"] = r.drift.horizontal_drift_m;
+  j["horizontal_drift_m_uncertainty"] = sigma_json(r.drift_uncertainty.horizontal_sigma_m);
   j["vertical_drift_m"] = r.drift.vertical_drift_m;
+  j["vertical_drift_m_uncertainty"] = sigma_json(r.drift_uncertainty.vertical_sigma_m);
   j["ate_rmse_m"] = r.ate.rmse_m;
   j["ate_mean_m"] = r.ate.mean_m;
   j["ate_median_m"] = r.ate.median_m;

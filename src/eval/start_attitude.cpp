@@ -250,6 +250,7 @@ void finish(StartAttitude& a, const Eigen::Matrix3d& first, const StartAttitudeO
   a.gain.resize(n, Eigen::Matrix3d::Zero());
   a.window_frames = n;
   a.window_m = p.s[n - 1];
+  a.error_fraction = o.estimate_error_fraction;
   a.noise.assign(p.ref_noise.begin(), p.ref_noise.begin() + n);
   a.drift_gain = slam_gain(a.gain, p);
   Eigen::Matrix3d cov = total_covariance(a.gain, p);

@@ -180,6 +180,7 @@ GpsFix read_record(const fs::path& file, std::size_t index) {
   fix.vl = values[kVl];
   fix.vu = values[kVu];
   fix.accuracy_m = values[kPosAccuracy];
+  fix.velocity_accuracy_mps = values[kVelAccuracy];
   fix.navstat = status_value(values[kNavstat], name, value_line, "navstat");
   fix.satellites = status_value(values[kNumsats], name, value_line, "numsats");
   fix.posmode = status_value(values[kPosmode], name, value_line, "posmode");

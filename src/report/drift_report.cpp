@@ -23,8 +23,12 @@ void metrics_section(std::ostringstream& out, const EvalResult& r) {
       << with_uncertainty(r.drift.final_drift_m, r.drift_uncertainty.sigma_m, 3) << " m |\n"
       << "| drift | " << with_uncertainty(r.drift.drift_pct, r.drift_uncertainty.sigma_pct, 3)
       << " % |\n"
-      << "| horizontal drift | " << fixed(r.drift.horizontal_drift_m, 3) << " m |\n"
-      << "| vertical drift | " << fixed(r.drift.vertical_drift_m, 3) << " m |\n"
+      << "| horizontal drift | "
+      << with_uncertainty(r.drift.horizontal_drift_m, r.drift_uncertainty.horizontal_sigma_m, 3)
+      << " m |\n"
+      << "| vertical drift | "
+      << with_uncertainty(r.drift.vertical_drift_m, r.drift_uncertainty.vertical_sigma_m, 3)
+      << " m |\n"
       << "| ATE RMSE / mean / median / max | " << fixed(r.ate.rmse_m, 3) << " / "
       << fixed(r.ate.mean_m, 3) << " / " << fixed(r.ate.median_m, 3) << " / "
       << fixed(r.ate.max_m, 3) << " m |\n"

@@ -85,9 +85,11 @@ TEST_F(CompareCli, WritesTheTablePlotsAndReportDeterministically) {
 
   const std::string csv = slurp(dir_ / "a" / "table.csv");
   EXPECT_EQ(
-      csv.rfind("method,distance_m,drift_m,drift_m_uncertainty,drift_pct,drift_pct_uncertainty,"
-                "horizontal_m,vertical_m,ate_rmse_m,hz,frames_matched,frames\n",
-                0),
+      csv.rfind(
+          "method,distance_m,drift_m,drift_m_uncertainty,drift_pct,drift_pct_uncertainty,"
+          "horizontal_m,horizontal_m_uncertainty,vertical_m,vertical_m_uncertainty,ate_rmse_m,"
+          "hz,frames_matched,frames\n",
+          0),
       0u)
       << csv;
   EXPECT_NE(csv.find("\nlego,"), std::string::npos);

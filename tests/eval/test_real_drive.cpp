@@ -59,6 +59,36 @@ TEST_F(RealDrive, InsReferenceIsAbout71Point3Metres) {
   EXPECT_NEAR(r.ate.max_m, 0.0, 1e-6);
 }
 
+TEST_F(RealDrive, InsUncertaintyIsItsIntegratedVelocityAccuracyNotTheFixAccuracy) {
+  Reference ref = oxts_ins_reference(log_);
+  move_reference_to_body(ref, imu_T_velo_, "calib");
+  // The bound the record states: vel_accuracy (m/s) integrated over its stamps, from the start.
+  double bound = 0.0;
+  for (std::size_t i = 1; i < log_.fixes.size(); ++i) {
+    const GpsFix &a = log_.fixes[i - 1], &b = log_.fixes[i];
+    ASSERT_GT(a.velocity_accuracy_mps, 0.0);
+    bound += 0.5 * (b.stamp - a.stamp) * (a.velocity_accuracy_mps + b.velocity_accuracy_mps);
+  }
+  EXPECT_NEAR(bound, 0.756, 0.001);  // 0.025-0.078 m/s over 15.8 s
+  // A trajectory 1 % too long: 0.71 m of drift along the path, nothing else.
+  Trajectory scaled = trajectory_from(ref);
+  for (auto& p : scaled) p.pose.translation() *= 1.01;
+  const EvalResult r = evaluate(scaled, ref, {});
+  ASSERT_TRUE(r.start_attitude.has_value());
+  EXPECT_EQ(r.start_attitude->source, "reference");
+  EXPECT_NE(r.start_attitude->detail.find("from the reference"), std::string::npos);
+  EXPECT_NEAR(r.drift.final_drift_m,
+              0.01 * (ref.samples.back().position - ref.samples.front().position).norm(), 1e-6);
+  // The end's error alone (the path is pinned at its start), equal on every axis.
+  EXPECT_NEAR(r.drift_uncertainty.sigma_m, bound, 1e-9);
+  EXPECT_NEAR(r.drift_uncertainty.horizontal_sigma_m, bound, 1e-9);
+  EXPECT_NEAR(r.drift_uncertainty.vertical_sigma_m, bound, 1e-9);
+  EXPECT_NE(r.drift_uncertainty.note.find("vel_accuracy"), std::string::npos);
+  // Not the fixes' pos_accuracy (0.30-0.52 m at each end, 0.87 m combined before).
+  EXPECT_NEAR(r.reference_uncertainty_m, bound, 1e-9);
+  EXPECT_EQ(r.accuracy_start.accuracy_m, 0.0);
+}
+
 TEST_F(RealDrive, TheTwoReferencesDisagreeByAboutTwoMetresAtTheEnd) {
   // Scoring the INS track against the GPS positions measures their disagreement.
   Reference gps = oxts_gps_reference(log_), ins = oxts_ins_reference(log_);

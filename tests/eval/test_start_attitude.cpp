@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "eval/synthetic.h"
@@ -126,6 +127,7 @@ TEST(DriftUncertainty, PropagatedSigmaMatchesAMonteCarloOfReferenceNoise) {
   const Reference clean = positions_of(transformed(level, tilted_start()));
   EvalSettings s = start_attitude_settings();
   s.start_attitude.estimate_error_fraction = 0.0;  // reference noise only
+  s.start_attitude.measure_error_fraction = false;
   std::mt19937 rng(7);
   std::normal_distribution<double> normal(0.0, 1.0);
   const int trials = 150;
@@ -190,7 +192,57 @@ TEST(StartAttitude, TiltedStartsFrom0To12DegreesGiveTheExactDriftWithinItsUncert
               2.0 * gps.drift_uncertainty.sigma_m);
     EXPECT_NEAR(gps.start_attitude->roll.deg, tilt, 0.5);
     EXPECT_NEAR(gps.start_attitude->pitch.deg, -tilt, 0.5);
+    EXPECT_LE(std::abs(gps.drift.vertical_drift_m - exact.drift.vertical_drift_m),
+              2.0 * gps.drift_uncertainty.vertical_sigma_m);
   }
+}
+
+/// A drive as a poor SLAM reports it: heading and roll drifting by `yaw_rate` and `roll_rate`
+/// rad per metre, climbing `climb` of its distance too much; its error past 100 m is metres.
+Trajectory badly_drifting(const Trajectory& level, double yaw_rate, double roll_rate,
+                          double climb) {
+  Trajectory out = level;
+  Eigen::Vector3d p = level.front().pose.translation();
+  double s = 0.0;
+  for (std::size_t k = 1; k < level.size(); ++k) {
+    const Eigen::Vector3d step = level[k].pose.translation() - level[k - 1].pose.translation();
+    s += step.norm();
+    p += Eigen::AngleAxisd(yaw_rate * s, Eigen::Vector3d::UnitZ()) *
+             Eigen::AngleAxisd(roll_rate * s, Eigen::Vector3d::UnitX()) * step +
+         Eigen::Vector3d(0.0, 0.0, climb * step.norm());
+    out[k].pose.translation() = p;
+  }
+  return out;
+}
+
+TEST(StartAttitude, ARollTheLogCannotFixShowsAsAWideVerticalUncertainty) {
+  // The first turn after 100 m, where this trajectory is already metres off: the roll fit
+  // cannot tell that error from a rotation. The error rate the first alignment measures (5.4 %)
+  // must set the stated sigmas, and they must cover what the exact poses say. (On the full
+  // offroad_atv trail the a priori 1 % did not: tests/regression/gps_acceptance.sh.)
+  const Trajectory level = curved_drive(1400, 0.0, 5.0, 20.0, 0.05);
+  const Trajectory estimate = badly_drifting(level, 4e-4, 4e-4, 0.01);
+  Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
+  start.linear() = rotation_rpy(8.0 * kDeg, -6.0 * kDeg, 30.0 * kDeg);
+  const Trajectory truth = transformed(level, start);
+  const EvalResult exact = evaluate(estimate, pose_reference(truth, "gt.tum"), {});
+  const Reference rtk = positions_of(truth);
+  EvalSettings measured = start_attitude_settings(), prior = measured;
+  prior.start_attitude.measure_error_fraction = false;
+  const EvalResult gps = evaluate(estimate, rtk, measured);
+  const EvalResult old = evaluate(estimate, rtk, prior);
+  const double miss = std::abs(gps.drift.vertical_drift_m - exact.drift.vertical_drift_m);
+  SCOPED_TRACE(gps.start_attitude->detail);
+  EXPECT_NEAR(gps.start_attitude->error_fraction, 0.054, 0.005);
+  EXPECT_DOUBLE_EQ(old.start_attitude->error_fraction, 0.01);
+  EXPECT_LE(miss, gps.drift_uncertainty.vertical_sigma_m);
+  EXPECT_GT(gps.drift_uncertainty.vertical_sigma_m, 2.0 * old.drift_uncertainty.vertical_sigma_m);
+  EXPECT_LE(std::abs(gps.drift.final_drift_m - exact.drift.final_drift_m),
+            gps.drift_uncertainty.sigma_m);
+  std::printf("vertical: exact %.2f m, measured %.2f +- %.2f m, a priori %.2f +- %.2f m\n",
+              exact.drift.vertical_drift_m, gps.drift.vertical_drift_m,
+              gps.drift_uncertainty.vertical_sigma_m, old.drift.vertical_drift_m,
+              old.drift_uncertainty.vertical_sigma_m);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # CI regression gate on drift %: runs `lidar_slam compare` on the three gated sequences and
 # checks every method against tests/regression/baseline.yaml.
+# Then scores the offroad_atv trajectories against the trail's GPS log (gps_acceptance.sh).
 #
 #   tests/regression/run_gate.sh BUILD_DIR [WORK_DIR]
 #
@@ -61,6 +62,14 @@ simulated() {
 start=$SECONDS
 simulated demo 0
 simulated offroad_atv "$OFFROAD_FRAMES"
+# The same trajectories against the trail's RTK-GPS log (position only): the start attitude
+# and the drift's uncertainty as issue 17 accepts them, a few seconds of `eval` (no SLAM run).
+if [[ -f "$WORK/offroad_atv/refined/result.json" ]]; then
+  echo "== offroad_atv against gps.nmea and gps.csv (start attitude from the log)"
+  bash "$SOURCE/tests/regression/gps_acceptance.sh" "$BIN" "$WORK/sim/offroad_atv" \
+    "$WORK/offroad_atv" "$WORK/offroad_atv_gps"
+  record offroad_atv_gps $?
+fi
 
 echo "== kitti_2011_09_26_drive_0005 (real, OXTS reference)"
 if [[ ! -d "$KITTI/velodyne_points/data" ]]; then

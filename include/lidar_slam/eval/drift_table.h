@@ -17,7 +17,9 @@ struct DriftRow {
   double drift_sigma_m = -1.0;    ///< 1-sigma of drift_m; < 0 when not stated
   double drift_sigma_pct = -1.0;  ///< the same in percentage points
   double horizontal_m = 0.0;
+  double horizontal_sigma_m = -1.0;  ///< 1-sigma of horizontal_m; < 0 when not stated
   double vertical_m = 0.0;
+  double vertical_sigma_m = -1.0;  ///< 1-sigma of vertical_m; < 0 when not stated
   double ate_rmse_m = 0.0;
   double hz = -1.0;         ///< wall-clock frames per second; < 0 when unknown
   std::size_t frames = 0;   ///< trajectory frames

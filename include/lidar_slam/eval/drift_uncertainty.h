@@ -12,7 +12,13 @@ namespace lidar_slam {
 struct DriftUncertainty {
   double sigma_m = -1.0;    ///< 1-sigma of the final drift, m; -1 when it cannot be stated
   double sigma_pct = -1.0;  ///< the same as a percentage of the distance
-  std::string note;         ///< what went into it
+  /// 1-sigma of the horizontal and of the vertical drift, m; -1 when not stated. A start tilt
+  /// the reference cannot fix (a roll before the first turn) shows here: it moves the end up or
+  /// down by the angle times the path's horizontal extent, so this can be far above sigma_m's
+  /// share of it.
+  double horizontal_sigma_m = -1.0;
+  double vertical_sigma_m = -1.0;
+  std::string note;  ///< what went into it
 };
 
 /// With a start-attitude fit: `start_to_end` is the aligned estimate's displacement from the

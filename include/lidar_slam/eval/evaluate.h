@@ -43,6 +43,8 @@ struct EvalResult {
   std::string reference_file;
   bool reference_has_orientation = false;
   std::string reference_body_note;
+  /// How the reference's accuracy figures were obtained when not the log's own (Reference).
+  std::string reference_accuracy_note;
   std::size_t trajectory_frames = 0;
   Association association;  ///< matched frames before alignment, unmatched counts
   Alignment alignment;

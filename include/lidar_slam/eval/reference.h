@@ -34,6 +34,8 @@ struct Reference {
   /// The samples' stamps are row numbers, not times (a KITTI pose file without --gt-times):
   /// evaluate() pairs them with the trajectory's frames row by row, or refuses.
   bool row_stamps = false;
+  /// How the samples' accuracy_m was obtained when not the log's own figure ("" when it is).
+  std::string accuracy_note;
   std::vector<ReferenceSample> samples;
 };
 
@@ -42,6 +44,8 @@ Reference oxts_gps_reference(const GpsLog& log);
 /// OXTS positions from the velocities vf, vl, vu (level, heading-aligned frame) rotated by yaw
 /// and integrated with the trapezoid rule over the OXTS stamps, starting at the first fix
 /// (`kind` oxts-ins). Smoother than the fixes over a short drive, but unbounded over a long one.
+/// Each sample's accuracy_m is the record's vel_accuracy integrated from the start (0 there),
+/// not the fix's pos_accuracy: -1 from the first record that states none.
 Reference oxts_ins_reference(const GpsLog& log);
 /// Positions only (NMEA, CSV): no orientation.
 Reference position_reference(const GpsLog& log);

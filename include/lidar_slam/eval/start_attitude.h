@@ -28,9 +28,13 @@ struct StartAttitudeOptions {
   double max_window_fraction = 0.5;
   /// The heading/slope window grows until their 1-sigma (reference noise) is below this, deg.
   double target_sigma_deg = 0.05;
-  /// The trajectory's own error assumed in the roll fit and in the uncertainty, as a fraction
-  /// of the path length from the start (1 %: LiDAR odometry without loop closure).
+  /// The trajectory's own error in the roll fit and in the uncertainty, as a fraction of the
+  /// path length from the start. This is the a priori figure of a first pass (1 %: LiDAR
+  /// odometry without loop closure); evaluate() refits with the drift rate that pass measures.
   double estimate_error_fraction = 0.01;
+  /// false: keep estimate_error_fraction (no second pass), as a test of the reference-noise
+  /// part alone needs.
+  bool measure_error_fraction = true;
   /// An angle with a larger 1-sigma is reported as not observable (it is still estimated
   /// unless its 1-sigma exceeds unobservable_bound_deg), degrees.
   double observable_sigma_deg = 1.0;
@@ -70,6 +74,9 @@ struct StartAttitude {
   std::string unobservable;
   std::string constraint;
   std::string detail;  ///< one sentence for reports
+  /// The trajectory's error over the window used, as a fraction of the path (see
+  /// StartAttitudeOptions::estimate_error_fraction); 0 when nothing was fitted.
+  double error_fraction = 0.0;
   /// Error model, used by drift_uncertainty: the rotation error theta (ENU, radians, applied
   /// on the left) is sum_k gain[k] * (noise_k - noise_0) over the window's reference noises,
   /// plus a free angle of 1-sigma constrained_sigma_rad about constrained_axis.

@@ -40,7 +40,9 @@ struct GpsFix {
   int satellites = -1;
   double hdop = -1.0;
   double accuracy_m = -1.0;  ///< horizontal 1-sigma when the log states it, else -1
-  std::size_t line = 0;      ///< source line (or record index for OXTS)
+  /// OXTS vel_accuracy: the INS's 1-sigma of its north/east velocity, m/s; -1 when not stated.
+  double velocity_accuracy_mps = -1.0;
+  std::size_t line = 0;  ///< source line (or record index for OXTS)
   // OXTS extras (has_attitude false for NMEA/CSV).
   bool has_attitude = false;
   double roll = 0.0, pitch = 0.0, yaw = 0.0;  ///< radians; OXTS convention (yaw 0 = east)
