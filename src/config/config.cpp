@@ -19,6 +19,7 @@
 namespace lidar_slam {
 namespace {
 
+using yaml::KeyLines;
 using yaml::line_of;
 using yaml::YamlReader;
 
@@ -131,63 +132,88 @@ KeyNotes filled_by_preset(const Config& config) {
   return notes;
 }
 
-}  // namespace
-
-void validate_config(const Config& c, const std::string& name) {
-  auto fail = [&](const std::string& message) { throw_input_error(name, -1, message); };
-  const auto& s = c.sensor;
-  if (std::isnan(s.elevation_bottom_deg) != std::isnan(s.elevation_resolution_deg)) {
-    fail(
-        "sensor.elevation_bottom_deg and sensor.elevation_resolution_deg go together: give "
-        "both (a linear table) or neither (auto)");
-  }
-  if (!s.elevation_table_deg.empty()) {
-    if (s.rows != SensorOptions::kAuto &&
-        static_cast<int>(s.elevation_table_deg.size()) != s.rows) {
-      fail("sensor.elevation_table_deg has " + std::to_string(s.elevation_table_deg.size()) +
-           " entries but sensor.rows is " + std::to_string(s.rows));
-    }
-    for (std::size_t i = 1; i < s.elevation_table_deg.size(); ++i) {
-      if (!(s.elevation_table_deg[i] > s.elevation_table_deg[i - 1])) {
-        fail("sensor.elevation_table_deg must increase (row " + std::to_string(i) + ")");
-      }
-    }
-  }
-  if (!(s.min_range < s.max_range)) fail("sensor.min_range must be below sensor.max_range");
-  const std::set<std::string> methods{"lego", "refined", "gpf"};
-  if (!methods.count(c.ground.method)) {
-    fail("ground.method '" + c.ground.method + "' is not one of lego, refined, gpf");
-  }
-  if (s.rows != SensorOptions::kAuto && c.ground.lego.ground_scan_index >= s.rows) {
-    fail("ground.lego.ground_scan_index must be below sensor.rows");
-  }
+/// The string keys that name one of a few choices (the ones `choice` does not read).
+template <class Fail>
+void validate_choices(const Config& c, const Fail& fail) {
   const std::set<std::string> losses{"none", "huber", "cauchy"};
-  if (!losses.count(c.mapping.robust_loss)) {
-    fail("mapping.robust_loss '" + c.mapping.robust_loss + "' is not one of none, huber, cauchy");
+  for (const auto& [key, loss] : {std::pair{std::string("mapping"), c.mapping.robust_loss},
+                                  std::pair{std::string("odometry"), c.odometry.robust_loss}}) {
+    if (!losses.count(loss)) {
+      fail({key + ".robust_loss"},
+           key + ".robust_loss '" + loss + "' is not one of none, huber, cauchy");
+    }
   }
-  if (!losses.count(c.odometry.robust_loss)) {
-    fail("odometry.robust_loss '" + c.odometry.robust_loss + "' is not one of none, huber, cauchy");
-  }
-  for (const auto& [key, solver] :
-       {std::pair{"mapping", c.mapping.solver}, std::pair{"odometry", c.odometry.solver}}) {
+  for (const auto& [key, solver] : {std::pair{std::string("mapping"), c.mapping.solver},
+                                    std::pair{std::string("odometry"), c.odometry.solver}}) {
     if (solver != "ceres" && solver != "normal_equations") {
-      fail(std::string(key) + ".solver '" + solver + "' is not one of ceres, normal_equations");
+      fail({key + ".solver"},
+           key + ".solver '" + solver + "' is not one of ceres, normal_equations");
     }
   }
   const std::set<std::string> aligns{"auto",         "origin", "start-attitude",
                                      "first-metres", "se3",    "sim3"};
   if (!aligns.count(c.eval.align)) {
-    fail("eval.align '" + c.eval.align +
-         "' is not one of auto, origin, start-attitude, first-metres, se3, sim3");
+    fail({"eval.align"},
+         "eval.align '" + c.eval.align +
+             "' is not one of auto, origin, start-attitude, first-metres, se3, sim3");
   }
   if (c.eval.reference != "ins" && c.eval.reference != "gps") {
-    fail("eval.reference '" + c.eval.reference + "' is not one of ins, gps");
+    fail({"eval.reference"}, "eval.reference '" + c.eval.reference + "' is not one of ins, gps");
   }
   const std::set<std::string> fixes{"none", "single", "dgps", "float", "fixed"};
   if (!fixes.count(c.eval.min_fix)) {
-    fail("eval.min_fix '" + c.eval.min_fix + "' is not one of none, single, dgps, float, fixed");
+    fail({"eval.min_fix"},
+         "eval.min_fix '" + c.eval.min_fix + "' is not one of none, single, dgps, float, fixed");
   }
 }
+
+/// validate_config, at the line `lines` gives for the first key a failed check reads (or with
+/// no line when the text left those keys out).
+void validate_config_at(const Config& c, const std::string& name, const KeyLines& lines) {
+  // Each check names the keys it reads; the message points at the first the text gives.
+  auto fail = [&](std::initializer_list<std::string> keys, const std::string& message) {
+    throw_input_error(name, yaml::first_given_line(lines, keys), message);
+  };
+  const auto& s = c.sensor;
+  if (std::isnan(s.elevation_bottom_deg) != std::isnan(s.elevation_resolution_deg)) {
+    fail({"sensor.elevation_bottom_deg", "sensor.elevation_resolution_deg"},
+         "sensor.elevation_bottom_deg and sensor.elevation_resolution_deg go together: give "
+         "both (a linear table) or neither (auto)");
+  }
+  if (!s.elevation_table_deg.empty()) {
+    if (s.rows != SensorOptions::kAuto &&
+        static_cast<int>(s.elevation_table_deg.size()) != s.rows) {
+      fail({"sensor.elevation_table_deg", "sensor.rows"},
+           "sensor.elevation_table_deg has " + std::to_string(s.elevation_table_deg.size()) +
+               " entries but sensor.rows is " + std::to_string(s.rows));
+    }
+    for (std::size_t i = 1; i < s.elevation_table_deg.size(); ++i) {
+      if (!(s.elevation_table_deg[i] > s.elevation_table_deg[i - 1])) {
+        fail(
+            {"sensor.elevation_table_deg[" + std::to_string(i) + "]", "sensor.elevation_table_deg"},
+            "sensor.elevation_table_deg must increase (row " + std::to_string(i) + ")");
+      }
+    }
+  }
+  if (!(s.min_range < s.max_range)) {
+    fail({"sensor.min_range", "sensor.max_range"},
+         "sensor.min_range must be below sensor.max_range");
+  }
+  const std::set<std::string> methods{"lego", "refined", "gpf"};
+  if (!methods.count(c.ground.method)) {
+    fail({"ground.method"},
+         "ground.method '" + c.ground.method + "' is not one of lego, refined, gpf");
+  }
+  if (s.rows != SensorOptions::kAuto && c.ground.lego.ground_scan_index >= s.rows) {
+    fail({"ground.lego.ground_scan_index", "sensor.rows"},
+         "ground.lego.ground_scan_index must be below sensor.rows");
+  }
+  validate_choices(c, fail);
+}
+
+}  // namespace
+
+void validate_config(const Config& c, const std::string& name) { validate_config_at(c, name, {}); }
 
 Config parse_config(const std::string& yaml_text, const std::string& name) {
   YAML::Node root;
@@ -209,7 +235,7 @@ Config parse_config(const std::string& yaml_text, const std::string& name) {
     config.backend = "lidar_slam";
     config = with_backend(config, backend);
   }
-  validate_config(config, name);
+  validate_config_at(config, name, yaml::key_lines(root));
   return config;
 }
 

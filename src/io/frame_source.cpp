@@ -132,7 +132,10 @@ struct ChosenTimes {
 ChosenTimes times_from_file(const TimesCandidate& c, std::size_t frames) {
   const detail::FrameTimes times = detail::read_frame_times(c.path.string());
   if (times.stamps.size() != frames) {
-    throw_input_error(c.path.string(), -1,
+    // The place is the first time without a frame, or the end where the missing ones belong.
+    const std::int64_t line =
+        times.stamps.size() > frames ? times.lines[frames] : times.last_line + 1;
+    throw_input_error(c.path.string(), line,
                       std::to_string(times.stamps.size()) + " times for " + std::to_string(frames) +
                           " frames (one time per frame)");
   }

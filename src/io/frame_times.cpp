@@ -79,7 +79,9 @@ FrameTimes read_frame_times(const std::string& path) {
     check_increasing(times, parsed.seconds, path, line_number);
     times.date_time = parsed.date_time;
     times.stamps.push_back(parsed.seconds);
+    times.lines.push_back(line_number);
   }
+  times.last_line = line_number;
   return times;
 }
 

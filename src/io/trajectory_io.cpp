@@ -88,14 +88,24 @@ QuaternionDigits tum_quaternion_digits(const Eigen::Matrix3d& rotation) {
   return digits;  // not reached in practice: the loop closes within a few steps
 }
 
-std::vector<double> read_times(const std::string& path) {
-  std::vector<double> times;
+/// The times of a KITTI poses file, with the line of each, so that a count mismatch names
+/// the first time without a pose or the end of the file where the missing ones belong.
+struct PoseTimes {
+  std::vector<double> seconds;
+  std::vector<std::int64_t> lines;
+  std::int64_t last_line = 0;
+};
+
+PoseTimes read_times(const std::string& path) {
+  PoseTimes times;
   for (const auto& line : csv_text::read_text_lines(path)) {
+    times.last_line = static_cast<std::int64_t>(line.number);
     if (csv_text::is_blank_or_comment(line.text)) continue;
+    times.lines.push_back(times.last_line);
     if (const auto v = csv_text::parse_number(line.text)) {
-      times.push_back(*v);
+      times.seconds.push_back(*v);
     } else if (const auto t = parse_datetime_seconds(line.text)) {
-      times.push_back(*t);
+      times.seconds.push_back(*t);
     } else {
       throw_input_error(path, static_cast<std::int64_t>(line.number),
                         "expected one time (seconds or YYYY-MM-DD HH:MM:SS) per line");
@@ -177,13 +187,16 @@ Trajectory read_kitti_poses(const std::string& path, const std::string& times_pa
     trajectory.push_back(pose);
   }
   if (!times_path.empty()) {
-    const std::vector<double> times = read_times(times_path);
-    if (times.size() != trajectory.size()) {
-      throw_input_error(times_path, -1,
-                        "has " + std::to_string(times.size()) + " times but " + path + " has " +
+    const PoseTimes times = read_times(times_path);
+    const std::size_t n = times.seconds.size();
+    if (n != trajectory.size()) {
+      const std::int64_t line =
+          n > trajectory.size() ? times.lines[trajectory.size()] : times.last_line + 1;
+      throw_input_error(times_path, line,
+                        "has " + std::to_string(n) + " times but " + path + " has " +
                             std::to_string(trajectory.size()) + " poses");
     }
-    for (std::size_t i = 0; i < times.size(); ++i) trajectory[i].stamp = times[i];
+    for (std::size_t i = 0; i < n; ++i) trajectory[i].stamp = times.seconds[i];
   }
   return trajectory;
 }

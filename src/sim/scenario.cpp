@@ -89,14 +89,20 @@ class Writer {
   bool item_pending_;
 };
 
-void check_scenario(const Scenario& s, const std::string& name) {
-  auto fail = [&](const std::string& message) { throw_input_error(name, -1, message); };
-  if (s.path.waypoints.size() < 2) fail("path.waypoints needs at least two points");
+// Each check names the keys it reads; the message points at the first the text gives.
+void check_scenario(const Scenario& s, const std::string& name, const yaml::KeyLines& lines) {
+  auto fail_at = [&](std::initializer_list<std::string> keys, const std::string& message) {
+    throw_input_error(name, yaml::first_given_line(lines, keys), message);
+  };
+  if (s.path.waypoints.size() < 2) {
+    fail_at({"path.waypoints", "path"}, "path.waypoints needs at least two points");
+  }
   for (std::size_t i = 1; i < s.path.waypoints.size(); ++i) {
     const WaypointSpec& a = s.path.waypoints[i - 1];
     const WaypointSpec& b = s.path.waypoints[i];
     if (std::hypot(b.x - a.x, b.y - a.y) < 1e-6) {
-      fail("path.waypoints[" + std::to_string(i) + "] repeats the previous point");
+      const std::string key = "path.waypoints[" + std::to_string(i) + "]";
+      fail_at({key, "path.waypoints"}, key + " repeats the previous point");
     }
   }
   // The terrain grid spans the waypoints' bounding box plus the sensor's reach; refuse
@@ -111,20 +117,23 @@ void check_scenario(const Scenario& s, const std::string& name) {
     const double nodes =
         ((x1 - x0 + margin) / s.terrain.cell + 2.0) * ((y1 - y0 + margin) / s.terrain.cell + 2.0);
     if (nodes > 16e6) {
-      fail("the terrain grid would need " + std::to_string(static_cast<long long>(nodes)) +
-           " nodes (more than 16 million); raise terrain.cell or shorten the path");
+      fail_at({"terrain.cell", "terrain", "path.waypoints"},
+              "the terrain grid would need " + std::to_string(static_cast<long long>(nodes)) +
+                  " nodes (more than 16 million); raise terrain.cell or shorten the path");
     }
   }
   if (!(s.sensor.min_range < s.sensor.max_range)) {
-    fail("sensor.min_range must be below sensor.max_range");
+    fail_at({"sensor.min_range", "sensor.max_range"},
+            "sensor.min_range must be below sensor.max_range");
   }
   if (!parse_datetime_seconds(s.start_time)) {
-    fail("start_time '" + s.start_time + "' is not 'YYYY-MM-DD HH:MM:SS[.fff]'");
+    fail_at({"start_time"}, "start_time '" + s.start_time + "' is not 'YYYY-MM-DD HH:MM:SS[.fff]'");
   }
   auto check_stretches = [&](const std::vector<StretchSpec>& list, const std::string& key) {
     for (std::size_t i = 0; i < list.size(); ++i) {
       if (!(list[i].end > list[i].start)) {
-        fail("gps." + key + "[" + std::to_string(i) + "]: end must be after start");
+        const std::string item = "gps." + key + "[" + std::to_string(i) + "]";
+        fail_at({item, "gps." + key}, item + ": end must be after start");
       }
     }
   };
@@ -132,11 +141,12 @@ void check_scenario(const Scenario& s, const std::string& name) {
   check_stretches(s.gps.lost_stretches, "lost_stretches");
   for (std::size_t i = 0; i < s.objects.scatter.size(); ++i) {
     const ScatterSpec& sc = s.objects.scatter[i];
+    const std::string item = "objects.scatter[" + std::to_string(i) + "]";
     if (!(sc.x1 > sc.x0 && sc.y1 > sc.y0)) {
-      fail("objects.scatter[" + std::to_string(i) + "]: need x1 > x0 and y1 > y0");
+      fail_at({item, "objects.scatter"}, item + ": need x1 > x0 and y1 > y0");
     }
     if (sc.size_max < sc.size_min) {
-      fail("objects.scatter[" + std::to_string(i) + "]: size_max below size_min");
+      fail_at({item + ".size_max", item}, item + ": size_max below size_min");
     }
   }
 }
@@ -234,7 +244,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& name) {
   Reader reader(root, name, "");
   visit(reader, scenario);
   reader.reject_unknown();
-  check_scenario(scenario, name);
+  check_scenario(scenario, name, yaml::key_lines(root));
   check_driving_time(scenario.path, "path", name, line_at(root, {"path"}));
   check_road_users(scenario, root, name);
   return scenario;

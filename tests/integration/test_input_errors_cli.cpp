@@ -104,5 +104,79 @@ TEST(InputErrorsCli, OxtsRecordNamedWithTwentyOneDigitsIsExit2NamingTheFile) {
   EXPECT_EQ(o.err.find("internal error"), std::string::npos) << o.err;
 }
 
+// Issue 22 defect 5: the cross-field config checks ran on the parsed struct and named only the
+// file; now the line of the first key the failed check reads.
+TEST(InputErrorsCli, ConfigCrossFieldErrorsNameTheirLine) {
+  const fs::path dir = scratch("config_line");
+  const fs::path ranges = dir / "ranges.yaml";
+  write_text(ranges,
+             "# ranges the wrong way round\nsensor:\n  min_range: 50.0\n  max_range: 20.0\n");
+  const fs::path loss = dir / "loss.yaml";
+  write_text(loss, "mapping:\n  robust_loss: tukey\n");
+  for (const auto& [config, where] :
+       {std::pair{ranges, ranges.string() + ":3: sensor.min_range must be below"},
+        std::pair{loss, loss.string() + ":2: mapping.robust_loss 'tukey'"}}) {
+    const Outcome o = run_cli({"run", "--quiet", "--config", config.string(), "--input",
+                               (dir / "none").string(), "--out", (dir / "out").string()});
+    EXPECT_EQ(o.code, 2) << o.err;
+    EXPECT_NE(o.err.find(where), std::string::npos) << o.err;
+  }
+}
+
+// Issue 22 defect 5: the scenario's cross-field checks named no line either.
+TEST(InputErrorsCli, ScenarioCrossFieldErrorNamesItsLine) {
+  const fs::path dir = scratch("scenario_line");
+  const fs::path scenario = dir / "bad.yaml";
+  write_text(scenario,
+             "name: bad\nsensor:\n  model: vlp16\n  min_range: 1.0\n  max_range: 0.5\n"
+             "path:\n  waypoints: [{x: 0, y: 0}, {x: 10, y: 0}]\nstart_time: \"2024-05-01\"\n");
+  const Outcome o =
+      run_cli({"simulate", "--scenario", scenario.string(), "--out", (dir / "out").string()});
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_NE(o.err.find(scenario.string() + ":4: sensor.min_range must be below"), std::string::npos)
+      << o.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// A bad value in a baseline entry names its line (the reader had it before defect 5 was filed;
+// kept here so that the four input kinds are checked through the CLI alike).
+TEST(InputErrorsCli, BaselineValueErrorNamesItsLine) {
+  const fs::path dir = scratch("baseline_value");
+  write_drive(dir, "4900.0000");
+  const fs::path baseline = dir / "baseline.yaml";
+  write_text(baseline,
+             "sequences:\n  drive:\n    lego:\n      drift_pct: 1.0\n"
+             "      tolerance_pct: .nan\n");
+  const Outcome o = run_cli({"eval", "--trajectory", (dir / "trajectory.tum").string(), "--gps",
+                             (dir / "gps.nmea").string(), "--baseline", baseline.string(), "--out",
+                             (dir / "out").string()});
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_NE(o.err.find(baseline.string() + ":5: "), std::string::npos) << o.err;
+}
+
+// Issue 22 defect 5: a times file with more lines than frames named no line; now the first
+// time without a frame, and for too few times the line where the next one belongs.
+TEST(InputErrorsCli, FrameTimesCountMismatchNamesTheLine) {
+  const fs::path dir = scratch("times_line");
+  fs::create_directories(dir / "scans");
+  const float point[4] = {5.0F, 0.0F, 0.0F, 0.5F};
+  for (const char* name : {"000000.bin", "000001.bin"}) {
+    std::ofstream(dir / "scans" / name, std::ios::binary)
+        .write(reinterpret_cast<const char*>(point), sizeof point);
+  }
+  const fs::path more = dir / "more.txt";
+  write_text(more, "0.0\n0.1\n\n0.2\n");
+  const fs::path fewer = dir / "fewer.txt";
+  write_text(fewer, "0.0\n");
+  for (const auto& [times, where] : {std::pair{more, more.string() + ":4: 3 times for 2 frames"},
+                                     std::pair{fewer, fewer.string() + ":2: 1 times for 2"}}) {
+    const Outcome o =
+        run_cli({"run", "--quiet", "--config", kConfig, "--input", (dir / "scans").string(),
+                 "--times", times.string(), "--out", (dir / "out").string()});
+    EXPECT_EQ(o.code, 2) << o.err;
+    EXPECT_NE(o.err.find(where), std::string::npos) << o.err;
+  }
+}
+
 }  // namespace
 }  // namespace lidar_slam

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdint>
+#include <initializer_list>
 #include <limits>
 #include <map>
 #include <set>
@@ -22,6 +23,45 @@ namespace lidar_slam::yaml {
 
 // yaml-cpp marks are 0-based; editors count lines from 1.
 inline std::int64_t line_of(const YAML::Node& node) { return node.Mark().line + 1; }
+
+/// Line of every key and list item a document gives, by dotted path ("sensor.min_range",
+/// "path.waypoints[2]", "path.waypoints[2].x"): the cross-field checks run on the parsed
+/// struct, and this names the line of a key they reject.
+using KeyLines = std::map<std::string, std::int64_t>;
+
+inline void collect_key_lines(const YAML::Node& node, const std::string& prefix, KeyLines& out) {
+  if (node.IsMap()) {
+    for (const auto& kv : node) {
+      if (!kv.first.IsScalar()) continue;
+      const std::string key = prefix + kv.first.Scalar();
+      out.emplace(key, line_of(kv.first));
+      collect_key_lines(kv.second, key + ".", out);
+    }
+  } else if (node.IsSequence() && !prefix.empty()) {
+    const std::string list = prefix.substr(0, prefix.size() - 1);
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const std::string item = list + "[" + std::to_string(i) + "]";
+      out.emplace(item, line_of(node[i]));
+      collect_key_lines(node[i], item + ".", out);
+    }
+  }
+}
+
+inline KeyLines key_lines(const YAML::Node& root) {
+  KeyLines out;
+  if (root) collect_key_lines(root, "", out);
+  return out;
+}
+
+/// The line of the first of `keys` the text gives, -1 when it gives none (all defaults).
+inline std::int64_t first_given_line(const KeyLines& lines,
+                                     std::initializer_list<std::string> keys) {
+  for (const std::string& key : keys) {
+    const auto it = lines.find(key);
+    if (it != lines.end()) return it->second;
+  }
+  return -1;
+}
 
 template <class T>
 const char* type_name() {
