@@ -200,11 +200,7 @@ std::string summarize_gate(const GateResult& gate) {
   return out.str();
 }
 
-void write_result_files(const std::string& dir, const NamedResult& result, const GateResult& gate,
-                        const std::string& title) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw_input_error(dir, -1, "cannot create the output folder: " + ec.message());
+std::string result_json_text(const NamedResult& result, const GateResult& gate) {
   nlohmann::ordered_json j = result_to_json(*result.result);
   j["method"] = result.method;
   if (gate.enabled) {
@@ -219,8 +215,16 @@ void write_result_files(const std::string& dir, const NamedResult& result, const
     }
     j["gate"] = {{"passed", gate.passed()}, {"checks", checks}, {"notes", gate.notes}};
   }
+  return j.dump(2) + "\n";
+}
+
+void write_result_files(const std::string& dir, const NamedResult& result, const GateResult& gate,
+                        const std::string& title) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw_input_error(dir, -1, "cannot create the output folder: " + ec.message());
   const fs::path d(dir);
-  write_text_file((d / "result.json").string(), j.dump(2) + "\n");
+  write_text_file((d / "result.json").string(), result_json_text(result, gate));
   write_text_file((d / "errors.csv").string(), errors_csv(*result.result));
   write_text_file((d / "trajectories.svg").string(), trajectories_svg({result}, title));
   write_text_file((d / "error_over_distance.svg").string(),
@@ -253,6 +257,7 @@ EvalOutcome run_eval(const Config& config, const EvalRequest& request) {
             << out.clock->evaluations << " evaluations)\n";
   }
   summary << summarize(request.method, out.result) << summarize_gate(out.gate);
+  out.json = result_json_text({request.method, &out.result}, out.gate);
 
   if (!request.out_dir.empty()) {
     // Written beside --out and swapped in when whole (common/atomic_file.h).

@@ -252,7 +252,7 @@ RunSummary run_slam(const Config& base_config, const RunRequest& request) {
   mark_incomplete(dir, request, source, state.sensor, pipeline, summary, first, end);
 
   StopOnSignal stop;
-  ProgressBar progress(request.quiet ? nullptr : &std::cerr, end - first);
+  ProgressBar progress(request.quiet ? nullptr : &std::cerr, end - first, config.ground.method);
   const auto run_start = Clock::now();
   FrontEndResult fe;  // reused: its buffers are sized by the first scan, not reallocated
   Scan scan;          // reused the same way

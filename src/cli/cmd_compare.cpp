@@ -1,13 +1,18 @@
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
+#include "command_line.h"
 #include "commands.h"
+#include "config_arg.h"
+#include "json_output.h"
 #include "lidar_slam/app/compare_backends.h"
 #include "lidar_slam/app/compare_job.h"
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/config/config.h"
+#include "lidar_slam/config/eval_options.h"
 
 namespace lidar_slam::cli {
 namespace {
@@ -15,11 +20,17 @@ namespace {
 struct CompareArgs {
   std::string config, methods = "lego,refined,gpf", frames;
   std::string backends;  ///< --backends: empty runs the config's own back end
-  std::string reference, align;
-  double first_metres = 0.0, clock_offset = 0.0, max_gap = 0.0, max_drift_pct = 0.0;
+  // Each starts at the built-in eval option, so that --help shows the real default; a
+  // config's eval section replaces it unless the option is given.
+  std::string reference = EvalOptions{}.reference, align = EvalOptions{}.align;
+  double first_metres = EvalOptions{}.first_metres;    ///< m
+  double clock_offset = EvalOptions{}.clock_offset_s;  ///< s
+  double max_gap = EvalOptions{}.max_gap_s;            ///< s
+  double max_drift_pct = 0.0;
   CLI::Option* options[5] = {};  // reference, align, first-metres, clock-offset, max-gap
   CLI::Option* max_drift = nullptr;
   bool strict = false;  ///< exit 4 when a run is degraded or lost
+  bool json = false;    ///< print table.json on stdout instead of the summary
   std::string attitude;
   CLI::Option* start_attitude = nullptr;
   CompareRequest request;
@@ -55,18 +66,6 @@ void parse_frames(const std::string& text, CompareRequest& r) {
   if (r.end_frame <= r.first_frame) throw_usage_error("--frames A:B needs A < B");
 }
 
-std::string command_line(const CLI::App* sub) {
-  std::string line = "lidar_slam " + sub->get_name();
-  for (const CLI::Option* opt : sub->get_options()) {
-    if (opt->count() == 0 || opt->get_name() == "--help") continue;
-    line += " " + opt->get_name();
-    if (opt->get_expected_max() != 0) {  // flags take no value
-      for (const auto& v : opt->results()) line += " " + v;
-    }
-  }
-  return line;
-}
-
 }  // namespace
 
 Action add_compare_command(CLI::App& app) {
@@ -74,9 +73,10 @@ Action add_compare_command(CLI::App& app) {
   CompareRequest& r = a->request;
   CLI::App* sub = app.add_subcommand(
       "compare", "run every ground extractor on a sequence and tabulate their drift");
-  sub->add_option("--config", a->config, "config YAML shared by every run")
-      ->required()
-      ->check(CLI::ExistingFile);
+  sub->add_option(
+         "--config", a->config,
+         "config YAML shared by every run; - reads standard input; default: INPUT/config.yaml")
+      ->check(config_file_check());
   sub->add_option("--input", r.input, "sequence folder or recording (.pcap, .db3)")
       ->required()
       ->check(CLI::ExistingPath);
@@ -100,17 +100,21 @@ Action add_compare_command(CLI::App& app) {
                                   "auto | origin | start-attitude | first-metres | se3 | sim3")
                       ->check(CLI::IsMember(
                           {"auto", "origin", "start-attitude", "first-metres", "se3", "sim3"}));
-  a->options[2] = sub->add_option("--first-metres", a->first_metres,
-                                  "path length fitted by first-metres alignment (m)");
+  a->options[2] = sub->add_option(
+      "--first-metres", a->first_metres,
+      "path length fitted by first-metres alignment (m; default: the config's eval.first_metres)");
   a->start_attitude = sub->add_option(
       "--start-attitude", a->attitude,
       "roll,pitch[,yaw] of the vehicle at the start (deg), for a position-only reference");
   a->options[3] =
-      sub->add_option("--clock-offset", a->clock_offset, "added to trajectory times (s)");
-  a->options[4] =
-      sub->add_option("--max-gap", a->max_gap, "reject frames between fixes farther apart (s)");
+      sub->add_option("--clock-offset", a->clock_offset,
+                      "added to trajectory times (s; default: the config's eval.clock_offset_s)");
+  a->options[4] = sub->add_option(
+      "--max-gap", a->max_gap,
+      "reject frames between fixes farther apart (s; default: the config's eval.max_gap_s)");
   a->max_drift = sub->add_option("--max-drift-pct", a->max_drift_pct,
-                                 "gate: a drift above this % is a regression (exit 3)");
+                                 "gate: a drift above this % is a regression (exit 3)")
+                     ->default_str("");  // no gate unless given
   sub->add_option("--baseline", r.baseline, "gate: baseline YAML of expected drift %")
       ->check(CLI::ExistingFile);
   sub->add_option("--sequence", r.sequence, "baseline section (default: the input's folder name)");
@@ -119,14 +123,16 @@ Action add_compare_command(CLI::App& app) {
   sub->add_option("--jobs", r.jobs, "methods run at once (threads; same results as 1)")
       ->check(CLI::PositiveNumber);
   sub->add_flag("--strict", a->strict, "exit 4 when a run is degraded or lost (run.json status)");
-  return [a, sub] {
+  sub->add_flag("--json", a->json, "print table.json on stdout instead of the summary");
+  return [a] {
     CompareRequest& req = a->request;
     if (req.reference.gps.empty() && req.reference.gt_poses.empty()) {
       throw_usage_error("compare needs a reference: --gps LOG or --gt-poses FILE");
     }
     req.methods = split_methods(a->methods);
     if (!a->frames.empty()) parse_frames(a->frames, req);
-    Config config = load_config(a->config);
+    const std::string config_file = config_path(a->config, req.input);
+    Config config = load_config_arg(config_file);
     EvalOverrides o;
     if (*a->options[0]) o.reference = a->reference;
     if (*a->options[1]) o.align = a->align;
@@ -136,8 +142,8 @@ Action add_compare_command(CLI::App& app) {
     if (*a->options[4]) o.max_gap_s = a->max_gap;
     apply_eval_overrides(config, o);
     if (*a->max_drift) req.max_drift_pct = a->max_drift_pct;
-    req.config_file = a->config;
-    req.command_line = command_line(sub);
+    req.config_file = config_file;
+    req.command_line = recorded_command();
     if (!a->backends.empty()) {
       const BackendCompareOutcome outcome =
           run_compare_backends(config, req, split_methods(a->backends));
@@ -153,7 +159,11 @@ Action add_compare_command(CLI::App& app) {
       std::cerr << "lidar_slam: " << outcome.summary;
       return exit_code::kInterrupted;
     }
-    std::cout << outcome.summary;
+    if (a->json) {
+      print_json_file((std::filesystem::path(req.out_dir) / "table.json").string());
+    } else {
+      std::cout << outcome.summary;
+    }
     const bool degraded = std::any_of(outcome.runs.begin(), outcome.runs.end(),
                                       [](const MethodRun& m) { return m.status != "ok"; });
     // A degraded run's drift is not a measurement of the method, so this comes first.

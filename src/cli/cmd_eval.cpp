@@ -1,38 +1,34 @@
 #include <iostream>
 #include <memory>
 
+#include "command_line.h"
 #include "commands.h"
+#include "config_arg.h"
 #include "lidar_slam/app/eval_job.h"
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/config/config.h"
+#include "lidar_slam/config/eval_options.h"
 
 namespace lidar_slam::cli {
 namespace {
 
 struct EvalArgs {
   std::string config;
-  std::string reference, align;
-  double first_metres = 0.0, clock_offset = 0.0, max_gap = 0.0, rpe_delta = 0.0;
+  // Each starts at the built-in eval option, so that --help shows the real default; a
+  // config's eval section replaces it unless the option is given.
+  std::string reference = EvalOptions{}.reference, align = EvalOptions{}.align;
+  double first_metres = EvalOptions{}.first_metres;    ///< m
+  double clock_offset = EvalOptions{}.clock_offset_s;  ///< s
+  double max_gap = EvalOptions{}.max_gap_s;            ///< s
+  double rpe_delta = EvalOptions{}.rpe_delta_m;        ///< m
   double max_drift_pct = 0.0;
   CLI::Option* options[6] = {};  // reference, align, first-metres, clock-offset, max-gap, rpe
   CLI::Option* max_drift = nullptr;
   std::string attitude;
   CLI::Option* start_attitude = nullptr;
+  bool json = false;  ///< print result.json on stdout instead of the summary
   EvalRequest request;
 };
-
-/// The options as typed, for the report (CLI11 keeps no raw argv for a subcommand).
-std::string command_line(const CLI::App* sub) {
-  std::string line = "lidar_slam " + sub->get_name();
-  for (const CLI::Option* opt : sub->get_options()) {
-    if (opt->count() == 0 || opt->get_name() == "--help") continue;
-    line += " " + opt->get_name();
-    if (opt->get_expected_max() != 0) {  // flags take no value
-      for (const auto& v : opt->results()) line += " " + v;
-    }
-  }
-  return line;
-}
 
 }  // namespace
 
@@ -41,8 +37,9 @@ Action add_eval_command(CLI::App& app) {
   EvalRequest& r = a->request;
   CLI::App* sub =
       app.add_subcommand("eval", "score a trajectory against a GPS log or ground-truth poses");
-  sub->add_option("--config", a->config, "config YAML (eval section, lever arm, mount)")
-      ->check(CLI::ExistingFile);
+  sub->add_option("--config", a->config,
+                  "config YAML (eval section, lever arm, mount; - reads standard input)")
+      ->check(config_file_check());
   sub->add_option("--trajectory", r.trajectory, "trajectory: TUM or KITTI poses")
       ->required()
       ->check(CLI::ExistingFile);
@@ -59,34 +56,40 @@ Action add_eval_command(CLI::App& app) {
                                   "auto | origin | start-attitude | first-metres | se3 | sim3")
                       ->check(CLI::IsMember(
                           {"auto", "origin", "start-attitude", "first-metres", "se3", "sim3"}));
-  a->options[2] = sub->add_option("--first-metres", a->first_metres,
-                                  "path length fitted by first-metres alignment (m)");
+  a->options[2] = sub->add_option(
+      "--first-metres", a->first_metres,
+      "path length fitted by first-metres alignment (m; default: the config's eval.first_metres)");
   a->start_attitude = sub->add_option(
       "--start-attitude", a->attitude,
       "roll,pitch[,yaw] of the vehicle at the start (deg), for a position-only reference");
   a->options[3] =
-      sub->add_option("--clock-offset", a->clock_offset, "added to trajectory times (s)");
-  a->options[4] =
-      sub->add_option("--max-gap", a->max_gap, "reject frames between fixes farther apart (s)");
-  a->options[5] = sub->add_option("--rpe-delta", a->rpe_delta, "RPE segment length (m)");
+      sub->add_option("--clock-offset", a->clock_offset,
+                      "added to trajectory times (s; default: the config's eval.clock_offset_s)");
+  a->options[4] = sub->add_option(
+      "--max-gap", a->max_gap,
+      "reject frames between fixes farther apart (s; default: the config's eval.max_gap_s)");
+  a->options[5] = sub->add_option("--rpe-delta", a->rpe_delta,
+                                  "RPE segment length (m; default: the config's eval.rpe_delta_m)");
   sub->add_flag("--estimate-clock-offset", r.estimate_clock_offset,
                 "search the clock offset minimising the ATE, around --clock-offset");
   sub->add_option("--clock-search-range", r.clock_search.range_s,
                   "half-width of that search (s, default 1)");
   a->max_drift = sub->add_option("--max-drift-pct", a->max_drift_pct,
-                                 "gate: a drift above this % is a regression (exit 3)");
+                                 "gate: a drift above this % is a regression (exit 3)")
+                     ->default_str("");  // no gate unless given
   sub->add_option("--baseline", r.baseline, "gate: baseline YAML of expected drift %")
       ->check(CLI::ExistingFile);
   sub->add_option("--method", r.method, "name of the trajectory in tables and the baseline");
   sub->add_option("--sequence", r.sequence, "baseline section (when it holds several)");
   sub->add_option("--out", r.out_dir, "results folder");
   sub->add_flag("--force", r.force, "replace an earlier eval's results folder");
-  return [a, sub] {
+  sub->add_flag("--json", a->json, "print result.json on stdout instead of the summary");
+  return [a] {
     EvalRequest& req = a->request;
     if (req.reference.gps.empty() && req.reference.gt_poses.empty()) {
       throw_usage_error("eval needs a reference: --gps LOG or --gt-poses FILE");
     }
-    Config config = a->config.empty() ? Config{} : load_config(a->config);
+    Config config = a->config.empty() ? Config{} : load_config_arg(a->config);
     EvalOverrides o;
     if (*a->options[0]) o.reference = a->reference;
     if (*a->options[1]) o.align = a->align;
@@ -98,9 +101,9 @@ Action add_eval_command(CLI::App& app) {
     apply_eval_overrides(config, o);
     if (*a->max_drift) req.max_drift_pct = a->max_drift_pct;
     req.config_file = a->config;
-    req.command_line = command_line(sub);
+    req.command_line = recorded_command();
     const EvalOutcome outcome = run_eval(config, req);
-    std::cout << outcome.summary;
+    std::cout << (a->json ? outcome.json : outcome.summary);
     return outcome.gate.passed() ? exit_code::kOk : exit_code::kRegression;
   };
 }

@@ -1,7 +1,10 @@
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "commands.h"
+#include "config_arg.h"
+#include "json_output.h"
 #include "lidar_slam/app/ground_job.h"
 #include "lidar_slam/app/progress.h"
 #include "lidar_slam/common/error.h"
@@ -17,6 +20,7 @@ struct GroundArgs {
   std::size_t frame = 0;
   CLI::Option* frame_option = nullptr;
   bool quiet = false;
+  bool json = false;  ///< print table.json on stdout instead of the table
   GroundRequest request;
 };
 
@@ -47,9 +51,10 @@ Action add_ground_command(CLI::App& app) {
   auto a = std::make_shared<GroundArgs>();
   CLI::App* sub = app.add_subcommand(
       "ground", "compare ground extractors on a sequence: scores, tables, PLY and PNG views");
-  sub->add_option("--config", a->config, "config YAML (sensor and ground sections)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  sub->add_option("--config", a->config,
+                  "config YAML (sensor and ground sections; - reads standard input; default: "
+                  "INPUT/config.yaml)")
+      ->check(config_file_check());
   sub->add_option("--input", a->request.input,
                   "sequence folder (KITTI drive, .bin/.pcd folder, "
                   "simulator output)")
@@ -64,21 +69,31 @@ Action add_ground_command(CLI::App& app) {
   sub->add_option("--out", a->request.out_dir, "results folder")->required();
   sub->add_flag("--force", a->request.force, "replace an earlier ground job's results folder");
   sub->add_flag("--quiet", a->quiet, "no progress bar");
+  sub->add_flag("--json", a->json, "print table.json on stdout instead of the table");
   return [a] {
     GroundRequest& request = a->request;
     request.methods = parse_ground_methods(a->methods);
     if (!a->frames.empty()) parse_frames(a->frames, request);
     if (a->frame_option->count() > 0) request.view_frame = a->frame;
-    const Config config = load_config(a->config);
+    const Config config = load_config_arg(config_path(a->config, request.input));
     std::unique_ptr<ProgressBar> bar;
     std::size_t total = 0;
+    // The clock starts before the first frame: the bar is made at the first report, which
+    // comes after that frame, and its rate would count the frame in no time.
+    const auto start = ProgressBar::Clock::now();
     request.progress = [&](std::size_t done, std::size_t of) {
-      if (!bar) bar = std::make_unique<ProgressBar>(a->quiet ? nullptr : &std::cerr, of);
+      if (!bar) {
+        bar = std::make_unique<ProgressBar>(a->quiet ? nullptr : &std::cerr, of, "ground", start);
+      }
       total = of;
       bar->update(done);
     };
     const GroundSummary summary = run_ground_job(config, request);
     if (bar) bar->finish(total);
+    if (a->json) {
+      print_json_file((std::filesystem::path(request.out_dir) / "table.json").string());
+      return exit_code::kOk;
+    }
     std::cout << (summary.labelled ? "Ground class against labels" : "Ground geometry (no labels)")
               << ", " << summary.frames.size() / std::max<std::size_t>(1, summary.methods.size())
               << " frames:\n\n"

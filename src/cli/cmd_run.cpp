@@ -1,9 +1,13 @@
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
 
+#include "command_line.h"
 #include "commands.h"
+#include "config_arg.h"
+#include "json_output.h"
 #include "lidar_slam/app/run_job.h"
 #include "lidar_slam/common/error.h"
 
@@ -14,6 +18,7 @@ struct RunArgs {
   std::string config;
   std::string frames;
   bool strict = false;  ///< exit 4 on a degraded or lost run
+  bool json = false;    ///< print run.json on stdout instead of the summary line
   RunRequest request;
 };
 
@@ -47,7 +52,9 @@ void parse_frames(const std::string& text, RunRequest& request) {
 Action add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* sub = app.add_subcommand("run", "run SLAM over a sequence and write a results folder");
-  sub->add_option("--config", args->config, "YAML config (see configs/)")->required();
+  sub->add_option("--config", args->config,
+                  "YAML config (see configs/; - reads standard input; default: INPUT/config.yaml)")
+      ->check(config_file_check());
   sub->add_option("--input", args->request.input, "sequence folder or recording (.pcap, .db3)")
       ->required();
   sub->add_option("--ground", args->request.ground_method, "ground method: lego | refined | gpf")
@@ -62,17 +69,13 @@ Action add_run_command(CLI::App& app) {
   sub->add_flag("--quiet", args->request.quiet, "no progress bar");
   sub->add_flag("--strict", args->strict,
                 "exit 4 when the run is degraded or lost (run.json status)");
+  sub->add_flag("--json", args->json, "print run.json on stdout instead of the summary line");
   return [args, &app] {
     RunRequest request = args->request;
     if (!args->frames.empty()) parse_frames(args->frames, request);
-    request.command_line = "lidar_slam run --config " + args->config + " --input " + request.input +
-                           " --out " + request.out_dir;
-    if (!request.ground_method.empty())
-      request.command_line += " --ground " + request.ground_method;
-    if (!args->frames.empty()) request.command_line += " --frames " + args->frames;
-    if (request.stride != 1) request.command_line += " --stride " + std::to_string(request.stride);
+    request.command_line = recorded_command();
     (void)app;
-    const Config config = load_config(args->config);
+    const Config config = load_config_arg(config_path(args->config, request.input));
     const RunSummary s = run_slam(config, request);
     char line[256];
     std::snprintf(line, sizeof line,
@@ -81,8 +84,16 @@ Action add_run_command(CLI::App& app) {
                   s.frames, s.seconds, s.hz, s.path_length_m, s.degenerate_frames, s.skipped_frames,
                   s.status.c_str(), s.ground_method.c_str(),
                   s.complete ? "" : " (INTERRUPTED, partial results)", s.out_dir.c_str());
-    std::cerr << line << "\n";
-    if (!s.complete) return exit_code::kInterrupted;
+    // The result on stdout; a cut run's line is a diagnostic (its figures are partial).
+    if (!s.complete) {
+      std::cerr << line << "\n";
+      return exit_code::kInterrupted;
+    }
+    if (args->json) {
+      print_json_file((std::filesystem::path(s.out_dir) / "run.json").string());
+    } else {
+      std::cout << line << "\n";
+    }
     return args->strict && s.status != "ok" ? exit_code::kDegraded : exit_code::kOk;
   };
 }

@@ -6,8 +6,11 @@
 #include <map>
 #include <string>
 
+#include "command_line.h"
 #include "commands.h"
+#include "help_text.h"
 #include "lidar_slam/common/error.h"
+#include "unknown_words.h"
 
 int main(int argc, char** argv) {
   using namespace lidar_slam;
@@ -23,7 +26,8 @@ int main(int argc, char** argv) {
       "  lidar_slam eval --trajectory runs/demo/trajectory.tum --gt-poses demo/poses.tum\n"
       "  lidar_slam compare --config configs/vlp16.yaml --input demo --gps demo/gps.nmea "
       "--out cmp\n"
-      "Exit codes: 0 ok, 1 internal error, 2 usage or input error, 3 drift regression.");
+      "Exit codes: 0 ok, 1 internal error, 2 usage or input error, 3 drift regression, "
+      "4 degraded run (--strict), 130 interrupted.\n");
 
   std::map<const CLI::App*, cli::Action> actions;
   auto add = [&](cli::Action (*adder)(CLI::App&)) {
@@ -40,7 +44,15 @@ int main(int argc, char** argv) {
   add(cli::add_study_command);
   add(cli::add_study_plan_command);
   add(cli::add_study_aggregate_command);
+  cli::set_subcommand_examples(app);
 
+  cli::record_command(argc, argv);
+  try {
+    cli::reject_unknown_words(app, argc, argv);
+  } catch (const Error& e) {
+    std::cerr << "lidar_slam: error: " << e.what() << "\nRun with --help for more information.\n";
+    return exit_code::kBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -57,11 +57,13 @@ class CompareCli : public ::testing::Test {
   static void TearDownTestSuite() { fs::remove_all(dir_); }
   void SetUp() override { ASSERT_TRUE(sim_ok_) << sim_log_; }
 
-  static std::string args(const std::string& out, const std::string& methods = "lego,gpf") {
+  /// quiet = false: progress on stderr; config = false: no --config, the demo's own is used.
+  static std::string args(const std::string& out, const std::string& methods = "lego,gpf",
+                          bool quiet = true, bool config = true) {
     const fs::path demo = dir_ / "demo";
-    return "compare --config " + (demo / "config.yaml").string() + " --input " + demo.string() +
-           " --gt-poses " + (demo / "poses.tum").string() + " --methods " + methods +
-           " --quiet --out " + (dir_ / out).string();
+    return "compare" + (config ? " --config " + (demo / "config.yaml").string() : "") +
+           " --input " + demo.string() + " --gt-poses " + (demo / "poses.tum").string() +
+           " --methods " + methods + (quiet ? " --quiet" : "") + " --out " + (dir_ / out).string();
   }
   static fs::path dir_;
   static bool sim_ok_;
@@ -120,10 +122,18 @@ TEST_F(CompareCli, WritesTheTablePlotsAndReportDeterministically) {
 
 TEST_F(CompareCli, GateExitsThreeNamingTheMethod) {
   // Any real drift is above 0 %: both methods regress.
-  const CliRun r = run(args("gate") + " --max-drift-pct 0", dir_ / "gate.log");
+  // Without --config: the sequence folder's own config.yaml (simulate wrote it) is used.
+  const CliRun r =
+      run(args("gate", "lego,gpf", false, false) + " --max-drift-pct 0", dir_ / "gate.log");
   EXPECT_EQ(r.code, 3) << r.out;
   EXPECT_NE(r.out.find("REGRESSION: lego"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("REGRESSION: gpf"), std::string::npos) << r.out;
+  // Issue 23: in a log (not a terminal) the progress is plain lines naming the method, no
+  // carriage-return redraws or escape codes.
+  EXPECT_NE(r.out.find("lego [#"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("gpf [#"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find('\r'), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find('\x1b'), std::string::npos) << r.out;
 }
 
 TEST_F(CompareCli, UnknownMethodIsAUsageError) {

@@ -94,6 +94,29 @@ TEST_F(EvalCli, WritesResultsWithTheRequiredFields) {
   EXPECT_EQ(j["method"], "lego");
 }
 
+// Issue 23: --json prints result.json on stdout (and nothing else there), with --out or not.
+TEST_F(EvalCli, JsonPrintsTheResultObjectOnStdout) {
+  const fs::path out = dir_ / "json_out";
+  const fs::path printed = dir_ / "stdout.json";
+  auto eval_stdout = [&](const std::string& args) {
+    const std::string cmd = std::string(LIDAR_SLAM_BINARY) + " " + base_ + args + " > " +
+                            printed.string() + " 2> /dev/null";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    std::ifstream in(printed, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  };
+  const std::string with_out = eval_stdout("--method lego --json --out " + out.string());
+  std::ifstream written(out / "result.json", std::ios::binary);
+  std::stringstream file;
+  file << written.rdbuf();
+  EXPECT_EQ(with_out, file.str());
+  const auto j = nlohmann::json::parse(eval_stdout("--method lego --json"));
+  EXPECT_NEAR(j["drift_pct"].get<double>(), 1.0, 1e-6);
+  EXPECT_EQ(j["method"], "lego");
+}
+
 TEST_F(EvalCli, NoMatchingTimestampsExplainsBothRanges) {
   const CliRun r = run("eval --trajectory " + (dir_ / "est.tum").string() + " --gt-poses " +
                        (dir_ / "gt.tum").string());

@@ -29,6 +29,10 @@ constexpr std::size_t kDriveFrames = 154;
 
 fs::path scratch(const std::string& name) { return testing::scratch_dir("interrupt", name); }
 
+// The signal goes once the bar says two frames are done; in a pipe the default is a line every
+// 5 s, and the whole drive can finish in less, so these children draw the bar.
+const testing::ChildOptions kBar{0, {"LIDAR_SLAM_PROGRESS=bar"}};
+
 std::vector<std::string> run_args(const fs::path& input, const fs::path& out,
                                   const std::string& config = "configs/hdl64e_kitti.yaml") {
   return {"run",   "--config",  kSource + "/" + config, "--input", input.string(),
@@ -56,7 +60,7 @@ std::vector<fs::path> part_files(const fs::path& dir) {
 void interrupt_after_two_frames(int signal_number, const std::string& name) {
   ASSERT_TRUE(fs::is_directory(kDrive)) << "real data missing: " << kDrive;
   const fs::path out = scratch(name) / "out";
-  CliProcess child(run_args(kDrive, out));
+  CliProcess child(run_args(kDrive, out), kBar);
   ASSERT_TRUE(child.started());
   ASSERT_TRUE(child.read_until([](const std::string& s) { return frames_done(s) >= 2; }, 300))
       << child.stderr_text();
@@ -95,7 +99,8 @@ TEST(Interrupt, SigintMidCompareStopsEveryMethodAndWritesNoTable) {
   ASSERT_TRUE(fs::is_directory(kDrive)) << "real data missing: " << kDrive;
   const fs::path out = scratch("compare") / "out";
   CliProcess child({"compare", "--config", kSource + "/configs/hdl64e_kitti.yaml", "--input",
-                    kDrive.string(), "--gps", kDrive.string(), "--out", out.string()});
+                    kDrive.string(), "--gps", kDrive.string(), "--out", out.string()},
+                   kBar);
   ASSERT_TRUE(child.started());
   ASSERT_TRUE(child.read_until([](const std::string& s) { return frames_done(s) >= 2; }, 300))
       << child.stderr_text();

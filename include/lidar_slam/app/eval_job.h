@@ -61,12 +61,16 @@ struct EvalOutcome {
   GateResult gate;
   std::optional<ClockOffsetEstimate> clock;
   std::string summary;  ///< a few lines for the terminal
+  std::string json;     ///< result.json's text (also when no --out was given), for --json
 };
 
 EvalOutcome run_eval(const Config& config, const EvalRequest& request);
 
 /// result.json (with the gate and any extra fields), errors.csv, trajectories.svg,
 /// error_over_distance.svg into `dir` (created when missing).
+/// result.json's text: the metrics, the method's name and the gate when it ran.
+std::string result_json_text(const NamedResult& result, const GateResult& gate);
+
 void write_result_files(const std::string& dir, const NamedResult& result, const GateResult& gate,
                         const std::string& title);
 
