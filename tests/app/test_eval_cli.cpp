@@ -243,5 +243,28 @@ TEST_F(EvalCliRealDrive, GpsReferenceIs69Point4AndInsAbout71Point3Metres) {
   EXPECT_NEAR(ji["final_drift_m"].get<double>(), 2.3, 0.3);
 }
 
+TEST_F(EvalCliRealDrive, InsReportSaysTheAttitudeCameFromTheReferenceAndTheErrorFromVelAccuracy) {
+  const CliRun ins =
+      run("eval --config " + std::string(LIDAR_SLAM_SOURCE_DIR) +
+          "/configs/hdl64e_kitti.yaml --trajectory " + (dir_ / "oxts_lidar.tum").string() +
+          " --gps " + drive_ + "/oxts --reference ins --out " + (dir_ / "ins").string());
+  ASSERT_EQ(ins.code, 0) << ins.out;
+  const auto j = read_json(dir_ / "ins" / "result.json");
+  EXPECT_EQ(j["start_attitude"]["source"], "reference");
+  // The record's vel_accuracy (0.025-0.078 m/s) integrated over its 15.8 s, not the fixes'
+  // pos_accuracy (0.30-0.52 m at each end, 0.87 m combined).
+  EXPECT_NEAR(j["final_drift_m_uncertainty"].get<double>(), 0.756, 0.001);
+  EXPECT_NEAR(j["vertical_drift_m_uncertainty"].get<double>(), 0.756, 0.001);
+  std::ifstream in(dir_ / "ins" / "report.md");
+  std::stringstream report;
+  report << in.rdbuf();
+  EXPECT_NE(report.str().find("(reference): taken from the reference's orientation"),
+            std::string::npos)
+      << report.str();
+  EXPECT_NE(report.str().find("vel_accuracy (north/east) integrated from the start"),
+            std::string::npos)
+      << report.str();
+}
+
 }  // namespace
 }  // namespace lidar_slam
