@@ -50,6 +50,8 @@ Action add_simulate_command(CLI::App& app) {
               << std::fixed << std::setprecision(2) << "  path " << s.path_length << " m over "
               << s.duration << " s, " << s.points / std::max(s.frames, 1) << " points per frame, "
               << s.gps_fixes << " GPS epochs\n"
+              << "  " << s.road_users << " road users (" << s.road_users - s.parked << " moving, "
+              << s.parked << " parked)" << (scenario.traffic ? "" : ", traffic off") << "\n"
               << "  " << seconds << " s wall, " << s.frames / std::max(seconds, 1e-9)
               << " frames/s\n";
     return 0;

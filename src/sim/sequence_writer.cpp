@@ -54,6 +54,8 @@ SimulateSummary simulate_sequence(const Scenario& input, const SimulateOptions& 
   SimulateSummary summary;
   summary.frames = frames;
   summary.seed = scenario.seed;
+  summary.road_users = sim.world().road_users.size();
+  for (const RoadUser& u : sim.world().road_users) summary.parked += u.parked() ? 1 : 0;
   const char* extension = options.format == "pcd" ? ".pcd" : ".bin";
   for (int k = 0; k < frames; ++k) {
     const LidarFrame frame = sim.frame(k, seed);

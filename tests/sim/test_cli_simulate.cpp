@@ -110,6 +110,8 @@ TEST_F(CliSimulate, NoTrafficIsRecordedInTheResolvedScenario) {
       run_simulate("--scenario " + test::scenario_path("urban_traffic_vlp16") + " --out " + out +
                    " --frames 1 --no-traffic");
   ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("9 road users (0 moving, 9 parked), traffic off"), std::string::npos)
+      << run.output;
   const std::string resolved = test::read_bytes(out + "/scenario.yaml");
   EXPECT_NE(resolved.find("\ntraffic: false"), std::string::npos) << resolved;
   // Without traffic only the parked road users (instances 1..9) are in the labels.

@@ -72,6 +72,8 @@ struct SimulateSummary {
   double path_length = 0.0;  ///< metres of the route covered by the frames (horizontal)
   double duration = 0.0;     ///< seconds from the first to the last frame
   int seed = 0;
+  std::size_t road_users = 0;  ///< in the scene (without traffic: the parked ones)
+  std::size_t parked = 0;      ///< of those, parked
 };
 
 /// Renders the sequence into out_dir (layout in docs/SIMULATOR.md). Everything is written
