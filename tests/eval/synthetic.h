@@ -66,4 +66,20 @@ inline Reference positions_of(const Trajectory& poses) {
   return ref;
 }
 
+/// A drive as SLAM would report it: its heading drifts by 1e-4 rad per metre and it climbs 0.2 %
+/// too much.
+inline Trajectory drifting(const Trajectory& level) {
+  Trajectory out = level;
+  Eigen::Vector3d p = level.front().pose.translation();
+  double s = 0.0;
+  for (std::size_t k = 1; k < level.size(); ++k) {
+    const Eigen::Vector3d step = level[k].pose.translation() - level[k - 1].pose.translation();
+    s += step.norm();
+    p += Eigen::AngleAxisd(1e-4 * s, Eigen::Vector3d::UnitZ()) * step +
+         Eigen::Vector3d(0.0, 0.0, 0.002 * step.norm());
+    out[k].pose.translation() = p;
+  }
+  return out;
+}
+
 }  // namespace lidar_slam::testing

@@ -14,6 +14,7 @@ namespace lidar_slam {
 namespace {
 
 using testing::curved_drive;
+using testing::drifting;
 using testing::positions_of;
 using testing::straight_drive;
 using testing::transformed;
@@ -149,22 +150,6 @@ TEST(DriftUncertainty, PropagatedSigmaMatchesAMonteCarloOfReferenceNoise) {
   EXPECT_GT(spread, 0.0);
   EXPECT_GT(sigma / spread, 0.75) << "propagated " << sigma << " m, Monte-Carlo " << spread;
   EXPECT_LT(sigma / spread, 1.33) << "propagated " << sigma << " m, Monte-Carlo " << spread;
-}
-
-/// A level drive of 700 m (100 m straight, then a wide left turn) as SLAM would report it:
-/// its heading drifts by 1e-4 rad per metre and it climbs 0.2 % too much.
-Trajectory drifting(const Trajectory& level) {
-  Trajectory out = level;
-  Eigen::Vector3d p = level.front().pose.translation();
-  double s = 0.0;
-  for (std::size_t k = 1; k < level.size(); ++k) {
-    const Eigen::Vector3d step = level[k].pose.translation() - level[k - 1].pose.translation();
-    s += step.norm();
-    p += Eigen::AngleAxisd(1e-4 * s, Eigen::Vector3d::UnitZ()) * step +
-         Eigen::Vector3d(0.0, 0.0, 0.002 * step.norm());
-    out[k].pose.translation() = p;
-  }
-  return out;
 }
 
 TEST(StartAttitude, TiltedStartsFrom0To12DegreesGiveTheExactDriftWithinItsUncertainty) {
