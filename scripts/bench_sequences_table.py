@@ -147,7 +147,9 @@ def main():
     load_start = open(os.path.join(results, "load_start.txt")).read().strip()
     load_end = open(os.path.join(results, "load_end.txt")).read().strip()
     kitti = [(f"stride {s} ({10 // s} Hz)", f"kitti_0005_stride{s}") for s in (1, 2, 5, 10)]
-    scenarios = [(s, s) for s in ("demo", "campus_slopes", "indoor_corridor", "offroad_atv")]
+    listed = os.path.join(results, "scenarios.txt")
+    names = open(listed).read().split() if os.path.exists(listed) else []
+    scenarios = [(s, s) for s in names]
     speeds = [(f"{v} m/s, 10 Hz", f"sweep_{v}mps_10hz") for v in (3, 6, 9, 12, 15)]
     rates = [(f"6 m/s, {r} Hz", f"sweep_6mps_{r}hz") for r in (5, 10, 20)]
     L = ["<!-- bench_sequences:begin -->",
