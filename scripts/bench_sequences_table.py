@@ -57,7 +57,7 @@ def status_mark(run):
 def drift(result):
     """Drift % with the reference's uncertainty when it has one (none for exact poses)."""
     u = result.get("drift_pct_uncertainty")
-    return f"{result['drift_pct']:.3f}" + (f" ± {u:.2f} %" if u is not None else " %")
+    return f"{result['drift_pct']:.3f}" + (f" ± {u:.2f} %" if u else " %")
 
 
 def path_error(path_m, distance_m):
