@@ -96,10 +96,12 @@ Action add_compare_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   a->options[0] = sub->add_option("--reference", a->reference, "OXTS: ins (velocities) | gps")
                       ->check(CLI::IsMember({"ins", "gps"}));
-  a->options[1] = sub->add_option("--align", a->align,
-                                  "auto | origin | start-attitude | first-metres | se3 | sim3")
-                      ->check(CLI::IsMember(
-                          {"auto", "origin", "start-attitude", "first-metres", "se3", "sim3"}));
+  a->options[1] =
+      sub->add_option(
+             "--align", a->align,
+             "auto | origin | start-attitude | first-metres | se3 | sim3 | none (as given)")
+          ->check(CLI::IsMember(
+              {"auto", "origin", "start-attitude", "first-metres", "se3", "sim3", "none"}));
   a->options[2] = sub->add_option(
       "--first-metres", a->first_metres,
       "path length fitted by first-metres alignment (m; default: the config's eval.first_metres)");

@@ -150,12 +150,12 @@ void validate_choices(const Config& c, const Fail& fail) {
            key + ".solver '" + solver + "' is not one of ceres, normal_equations");
     }
   }
-  const std::set<std::string> aligns{"auto",         "origin", "start-attitude",
-                                     "first-metres", "se3",    "sim3"};
+  const std::set<std::string> aligns{"auto", "origin", "start-attitude", "first-metres", "se3",
+                                     "sim3", "none"};
   if (!aligns.count(c.eval.align)) {
     fail({"eval.align"},
          "eval.align '" + c.eval.align +
-             "' is not one of auto, origin, start-attitude, first-metres, se3, sim3");
+             "' is not one of auto, origin, start-attitude, first-metres, se3, sim3, none");
   }
   if (c.eval.reference != "ins" && c.eval.reference != "gps") {
     fail({"eval.reference"}, "eval.reference '" + c.eval.reference + "' is not one of ins, gps");

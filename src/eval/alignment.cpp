@@ -49,8 +49,9 @@ AlignMode parse_align_mode(const std::string& name, bool reference_has_orientati
   if (name == "first-metres") return AlignMode::kFirstMetres;
   if (name == "se3") return AlignMode::kSe3;
   if (name == "sim3") return AlignMode::kSim3;
+  if (name == "none") return AlignMode::kNone;
   throw_usage_error("alignment '" + name +
-                    "' is not one of auto, origin, start-attitude, first-metres, se3, sim3");
+                    "' is not one of auto, origin, start-attitude, first-metres, se3, sim3, none");
 }
 
 const char* align_mode_name(AlignMode mode) {
@@ -65,6 +66,8 @@ const char* align_mode_name(AlignMode mode) {
       return "se3";
     case AlignMode::kSim3:
       return "sim3";
+    case AlignMode::kNone:
+      return "none";
   }
   return "?";
 }

@@ -109,6 +109,12 @@ Alignment fit(const std::vector<MatchedFrame>& matched, const std::vector<Eigen:
       return align_umeyama(est, ref, false);
     case AlignMode::kSim3:
       return align_umeyama(est, ref, true);
+    case AlignMode::kNone: {
+      Alignment identity;
+      identity.mode = AlignMode::kNone;
+      identity.detail = "none: the trajectory compared in its own frame, as given";
+      return identity;
+    }
   }
   throw Error(ErrorKind::kInternal, "unknown alignment mode");
 }

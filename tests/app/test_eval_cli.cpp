@@ -117,6 +117,23 @@ TEST_F(EvalCli, JsonPrintsTheResultObjectOnStdout) {
   EXPECT_EQ(j["method"], "lego");
 }
 
+// Issue 23: --align none (evo's default) compares the trajectory as given: a 3 m offset at
+// the start stays in the final error (origin alignment would remove it).
+TEST_F(EvalCli, AlignNoneKeepsTheStartOffset) {
+  Trajectory est = read_trajectory((dir_ / "est.tum").string());
+  for (StampedPose& p : est) p.pose.translation().y() += 3.0;
+  write_tum((dir_ / "shifted.tum").string(), est);
+  const fs::path none = dir_ / "none", origin = dir_ / "origin";
+  const std::string args = "eval --trajectory " + (dir_ / "shifted.tum").string() + " --gt-poses " +
+                           (dir_ / "gt.tum").string() + " --clock-offset 1000 ";
+  ASSERT_EQ(run(args + "--align none --out " + none.string()).code, 0);
+  ASSERT_EQ(run(args + "--align origin --out " + origin.string()).code, 0);
+  const auto j = read_json(none / "result.json");
+  EXPECT_EQ(j["alignment"]["mode"], "none");
+  EXPECT_NEAR(j["final_drift_m"].get<double>(), std::hypot(1.0, 3.0), 1e-6);
+  EXPECT_NEAR(read_json(origin / "result.json")["final_drift_m"].get<double>(), 1.0, 1e-6);
+}
+
 TEST_F(EvalCli, NoMatchingTimestampsExplainsBothRanges) {
   const CliRun r = run("eval --trajectory " + (dir_ / "est.tum").string() + " --gt-poses " +
                        (dir_ / "gt.tum").string());

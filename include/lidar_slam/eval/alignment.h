@@ -14,10 +14,11 @@ enum class AlignMode {
   kFirstMetres,    ///< fit on the first N metres of path: SE(3), or yaw + translation
   kSe3,            ///< Umeyama rotation + translation on all positions
   kSim3,           ///< Umeyama with scale on all positions
+  kNone,           ///< none: both in their own frames, as given (evo's default)
 };
 
-/// origin | start-attitude | first-metres | se3 | sim3; auto -> origin when the reference has
-/// orientation, start-attitude otherwise. Throws a usage Error on an unknown name.
+/// origin | start-attitude | first-metres | se3 | sim3 | none; auto -> origin when the reference
+/// has orientation, start-attitude otherwise. Throws a usage Error on an unknown name.
 AlignMode parse_align_mode(const std::string& name, bool reference_has_orientation);
 const char* align_mode_name(AlignMode mode);
 
