@@ -61,6 +61,11 @@ Baseline parse_baseline(const std::string& yaml_text, const std::string& name) {
   }
   Baseline baseline;
   baseline.file = name;
+  for (const auto& kv : root) {
+    if (kv.first.IsScalar() && kv.first.Scalar() == "sequences") {
+      baseline.sequences_line = line_of(kv.first);
+    }
+  }
   for (const auto& seq : root["sequences"]) {
     const std::string sequence = key_text(seq.first, name);
     if (!seq.second.IsMap())
@@ -121,7 +126,7 @@ GateResult check_drift(const std::vector<MethodDrift>& drifts, std::optional<dou
     if (it == baseline->sequences.end()) {
       std::string known;
       for (const auto& kv : baseline->sequences) known += (known.empty() ? "" : ", ") + kv.first;
-      throw_input_error(baseline->file, -1,
+      throw_input_error(baseline->file, baseline->sequences_line,
                         "no sequence '" + key + "' in the baseline (it has: " + known +
                             "); name it with --sequence");
     }

@@ -65,7 +65,20 @@ TEST(RegressionGate, MethodWithoutEntryIsNotedNotFailed) {
 
 TEST(RegressionGate, UnknownSequenceIsAnInputError) {
   const Baseline b = parse_baseline(kBaseline, "baseline.yaml");
-  EXPECT_THROW(check_drift({{"lego", 1.0}}, std::nullopt, &b, "offroad"), Error);
+  try {
+    check_drift({{"lego", 1.0}}, std::nullopt, &b, "offroad");
+    ADD_FAILURE() << "no error for an unknown sequence";
+  } catch (const Error& e) {
+    // At the 'sequences:' key, where the sequence would be listed (issue 22 defect 5).
+    EXPECT_EQ(std::string(e.what()).rfind("baseline.yaml:1: no sequence 'offroad'", 0), 0U)
+        << e.what();
+  }
+  const Baseline later = parse_baseline(std::string("# comment\n\n") + kBaseline, "b.yaml");
+  try {
+    check_drift({{"lego", 1.0}}, std::nullopt, &later, "offroad");
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("b.yaml:3: ", 0), 0U) << e.what();
+  }
   // Several sequences and none named: the gate cannot guess.
   EXPECT_THROW(check_drift({{"lego", 1.0}}, std::nullopt, &b, ""), Error);
 }

@@ -3,6 +3,7 @@
 // expected drift % per sequence and method and a tolerance. A failed check is a regression
 // (exit code 3 in the CLI), reported with the method and the margin.
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -23,6 +24,7 @@ struct BaselineEntry {
 ///       gpf: {drift_pct: 1.2, tolerance_pct: 0.5}   # an explicit tolerance
 struct Baseline {
   std::string file;
+  std::int64_t sequences_line = 1;  ///< the 'sequences:' key's line: a sequence not found there
   std::map<std::string, std::map<std::string, BaselineEntry>> sequences;
 };
 
