@@ -136,6 +136,27 @@ TEST_F(CompareCli, GateExitsThreeNamingTheMethod) {
   EXPECT_EQ(r.out.find('\x1b'), std::string::npos) << r.out;
 }
 
+// Issue 23: --json prints the result object alone on stdout: compare's table.json, and
+// ground's (same demo, 3 frames).
+TEST_F(CompareCli, JsonPrintsTheTableOnStdoutForCompareAndGround) {
+  const fs::path printed = dir_ / "json.stdout";
+  auto stdout_of = [&](const std::string& command) {
+    const std::string cmd =
+        std::string(LIDAR_SLAM_BINARY) + " " + command + " > " + printed.string() + " 2> /dev/null";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    return slurp(printed);
+  };
+  const std::string table = stdout_of(args("json", "lego") + " --json");
+  EXPECT_EQ(table, slurp(dir_ / "json" / "table.json"));
+  EXPECT_EQ(nlohmann::json::parse(table).at(0).at("method"), "lego");
+  const fs::path demo = dir_ / "demo";
+  const std::string ground =
+      stdout_of("ground --input " + demo.string() + " --frames 0:3 --methods lego --quiet --json" +
+                " --out " + (dir_ / "ground").string());
+  EXPECT_EQ(ground, slurp(dir_ / "ground" / "table.json"));
+  EXPECT_FALSE(nlohmann::json::parse(ground).empty());
+}
+
 TEST_F(CompareCli, UnknownMethodIsAUsageError) {
   const CliRun r = run(args("bad", "lego,best"), dir_ / "bad.log");
   EXPECT_EQ(r.code, 2) << r.out;
