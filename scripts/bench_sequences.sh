@@ -123,6 +123,7 @@ if [[ $have_kiss == 1 ]] && wanted speed; then
     /usr/bin/time -v -o "$out/speed_kiss_$p.time" $core "$kiss" "$out/kitti_0005_stride1/kiss_input/frames" \
       --out "$out/speed_kiss_$p.tum" --quiet >"$out/speed_kiss_$p.txt" 2>/dev/null || true
   done
+  uptime >"$out/load_speed.txt"
 fi
 uptime >"$out/load_end.txt"
 

@@ -125,6 +125,10 @@ def speed_lines(results):
         p += 1
     if not pairs:
         return ["No speed pairs were measured (no KISS-ICP runner, or every pair failed).", ""]
+    try:
+        uptime = open(os.path.join(results, "load_speed.txt")).read().strip()
+    except OSError:
+        uptime = "not recorded"
     med = lambda xs: statistics.median(xs)
     rng = lambda xs: f"{min(xs):.2f} - {max(xs):.2f}"
     wall = [a / b for a, b, _, _ in pairs]
@@ -133,6 +137,7 @@ def speed_lines(results):
         f"{len(pairs)} pairs in turn (lidar_slam run --ground refined, then kiss_run), drive 0005,",
         "154 frames, each pinned to core 1; wall rates exclude process start (run.json `hz`,",
         "kiss_run `fps_with_reading`), CPU rates are frames / (user + sys) of the whole process.",
+        f"uptime right after the pairs: `{uptime}`.",
         "",
         "| | lidar_slam refined | KISS-ICP | ratio (per pair, median) | ratio range |",
         "|---|---:|---:|---:|---:|",
