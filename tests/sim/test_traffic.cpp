@@ -100,12 +100,22 @@ TEST(Traffic, LabelsMatchTheGeometryOfEveryRoadUser) {
   // Driving (the cyclist behind), and waiting at the light while the truck crosses.
   for (int k : {10, 110}) {
     const LidarFrame frame = sim.frame(k, 1);
+    const Eigen::Isometry3d sensor = sim.motion().vehicle_pose(sim.frame_time(k)) * sim.mount();
+    std::vector<Placement> placed(users.size());
+    float placed_time = -1.0F;
     for (std::size_t i = 0; i < frame.points.size(); ++i) {
       const double t = sim.frame_time(k) + frame.points[i].time;
-      const Eigen::Vector3d w = world_point(sim, k, frame.points[i]);
+      if (frame.points[i].time != placed_time) {  // points come column by column
+        placed_time = frame.points[i].time;
+        for (std::size_t u = 0; u < users.size(); ++u) {
+          placed[u] = users[u].place(t, sim.world().terrain);
+        }
+      }
+      const Point& p = frame.points[i];
+      const Eigen::Vector3d w = sensor * Eigen::Vector3d(p.x, p.y, p.z);
       const std::uint32_t instance = frame.labels[i] >> 16;
       for (std::size_t u = 0; u < users.size(); ++u) {
-        const Eigen::Vector3d q = users[u].place(t, sim.world().terrain).to_body(w);
+        const Eigen::Vector3d q = placed[u].to_body(w);
         if (instance == u + 1) {
           ASSERT_TRUE(inside_body(users[u], q, 2e-3)) << "frame " << k << " point " << i;
           ASSERT_EQ(frame.labels[i], users[u].label_at(t));
