@@ -12,6 +12,7 @@ packages=(
   libgeographiclib-dev               # geodetic -> local ENU
   libpcap-dev                        # Velodyne pcap captures
   libsqlite3-dev                     # ROS 2 .db3 bags
+  python3                            # tests/fixtures/write_ros2_bag.py, the independent bag writer
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   snakemake                          # workflow/Snakefile: the study on many cores or Slurm

@@ -69,6 +69,7 @@ RunRequest method_run(const CompareRequest& request, const fs::path& dir,
   run.out_dir = (dir / method).string();
   run.ground_method = method;
   run.times_file = request.times_file;
+  run.topic = request.topic;
   run.first_frame = request.first_frame;
   run.end_frame = request.end_frame;
   run.stride = request.stride;

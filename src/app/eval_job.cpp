@@ -149,6 +149,7 @@ Reference load_reference(const Config& config, const ReferenceRequest& request,
   }
   GpsReadOptions options;
   options.min_fix = parse_fix_name(config.eval.min_fix);
+  options.topic = request.gps_topic;
   const GpsLog probe = read_gps_log(request.gps, options);
   if (probe.format == "oxts") {
     Reference ref;

@@ -226,6 +226,7 @@ RunSummary run_slam(const Config& base_config, const RunRequest& request) {
   source_options.times_file = request.times_file;
   source_options.scan_period = config.sensor.scan_period;
   source_options.stride = request.stride;
+  source_options.topic = request.topic;
   const FrameSource source = FrameSource::open(request.input, source_options);
   const std::size_t first = request.first_frame;
   const std::size_t end = std::min(request.end_frame, source.size());

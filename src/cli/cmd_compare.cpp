@@ -81,6 +81,10 @@ Action add_compare_command(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingPath);
   sub->add_option("--times", r.times_file, "explicit frame times")->check(CLI::ExistingFile);
+  sub->add_option("--topic", r.topic,
+                  "bag topic of the frames (default: the bag's only PointCloud2 topic)");
+  sub->add_option("--gps-topic", r.reference.gps_topic,
+                  "bag topic of the NavSatFix messages (default: the bag's only one)");
   auto* gps =
       sub->add_option("--gps", r.reference.gps,
                       "GPS log: KITTI OXTS folder (or drive), NMEA or CSV file, Velodyne .pcap");

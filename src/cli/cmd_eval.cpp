@@ -47,6 +47,8 @@ Action add_eval_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   auto* gps = sub->add_option("--gps", r.reference.gps,
                               "GPS log: KITTI OXTS folder (or drive), NMEA or CSV file");
+  sub->add_option("--gps-topic", r.reference.gps_topic,
+                  "bag topic of the NavSatFix messages (default: the bag's only one)");
   auto* gt = sub->add_option("--gt-poses", r.reference.gt_poses, "ground-truth poses (TUM/KITTI)");
   gps->excludes(gt);
   sub->add_option("--gt-times", r.reference.gt_times, "times for a KITTI ground-truth file");

@@ -59,6 +59,8 @@ Action add_ground_command(CLI::App& app) {
                   "sequence folder (KITTI drive, .bin/.pcd folder, "
                   "simulator output)")
       ->required();
+  sub->add_option("--topic", a->request.topic,
+                  "bag topic of the frames (default: the bag's only PointCloud2 topic)");
   sub->add_option("--labels", a->request.labels_dir,
                   "folder of per-frame .label files (default: the sequence's labels/)")
       ->check(CLI::ExistingDirectory);

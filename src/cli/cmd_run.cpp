@@ -62,6 +62,8 @@ Action add_run_command(CLI::App& app) {
   sub->add_option("--out", args->request.out_dir, "results folder (created)")->default_val("run");
   sub->add_option("--frames", args->frames, "frame range A:B (B exclusive)");
   sub->add_option("--times", args->request.times_file, "explicit frame times file");
+  sub->add_option("--topic", args->request.topic,
+                  "bag topic of the frames (default: the bag's only PointCloud2 topic)");
   sub->add_option("--stride", args->request.stride, "use every N-th frame (10 Hz at 5: 2 Hz)")
       ->check(CLI::PositiveNumber);
   sub->add_flag("--force", args->request.force, "replace an earlier run's results folder");

@@ -206,7 +206,7 @@ FrameSource FrameSource::open_every_frame(const std::string& input,
   std::error_code ec;
   if (!fs::exists(root, ec)) throw_input_error(input, -1, "no such folder");
   {
-    if (std::shared_ptr<const RecordingFrames> r = open_recording_frames(input)) {
+    if (std::shared_ptr<const RecordingFrames> r = open_recording_frames(input, {options.topic})) {
       FrameSource source;
       for (std::size_t i = 0; i < r->size(); ++i) source.paths_.push_back(r->frame_name(i));
       source.stamps_ = r->stamps();

@@ -185,12 +185,17 @@ GpsLog read_gps_log(const std::string& path, const GpsReadOptions& options) {
     if (looks_like_oxts_folder(p) || looks_like_oxts_folder(p / "oxts")) {
       return read_oxts(path, options);
     }
+    if (std::filesystem::is_regular_file(p / "metadata.yaml", ec)) {
+      return read_ros2_navsatfix(path, options);
+    }
     throw_input_error(path, -1,
-                      "folder is not a KITTI OXTS folder (no data/ + timestamps.txt, no oxts/)");
+                      "folder is not a KITTI OXTS folder (no data/ + timestamps.txt, no oxts/) "
+                      "nor a ROS 2 bag (no metadata.yaml)");
   }
   const std::string ext = detail::lower_extension(path);
   if (ext == ".pcap" || ext == ".pcapng") return read_velodyne_pcap_gps(path, options);
   if (ext == ".pos") return read_rtklib_pos(path, options);
+  if (ext == ".db3") return read_ros2_navsatfix(path, options);
   return starts_like_nmea(path) ? read_nmea(path, options) : read_gps_csv(path, options);
 }
 

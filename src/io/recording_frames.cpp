@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "lidar_slam/io/ros2_frames.h"
 #include "lidar_slam/io/velodyne_sweeps.h"
 #include "point_cloud_io_detail.h"
 
@@ -16,15 +17,13 @@ std::unique_ptr<RecordingFrames> open_recording_frames(const std::string& path,
     if (!std::filesystem::is_regular_file(std::filesystem::path(path) / "metadata.yaml", ec)) {
       return nullptr;
     }
-    return std::make_unique<VelodyneSweeps>(open_ros2_velodyne_packets(path, options.topic));
+    return open_ros2_frames(path, options.topic);
   }
   const std::string ext = detail::lower_extension(path);
   if (ext == ".pcap" || ext == ".pcapng") {
     return std::make_unique<VelodyneSweeps>(open_pcap_packets(path));
   }
-  if (ext == ".db3") {
-    return std::make_unique<VelodyneSweeps>(open_ros2_velodyne_packets(path, options.topic));
-  }
+  if (ext == ".db3") return open_ros2_frames(path, options.topic);
   return nullptr;
 }
 

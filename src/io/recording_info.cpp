@@ -6,6 +6,7 @@
 
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/io/gps_log.h"
+#include "lidar_slam/io/ros_messages.h"
 #include "lidar_slam/io/velodyne_sweeps.h"
 #include "point_cloud_io_detail.h"
 
@@ -78,6 +79,23 @@ void add_pcap_gps(RecordingInfo& info) {
   }
 }
 
+// A PointCloud2 topic says nothing of its sensor: the config is the user's to pick.
+void add_cloud_commands(const std::string& quoted, RecordingInfo& info) {
+  std::vector<std::string> fixes;
+  for (const BagTopic& t : info.topics) {
+    if (t.type == kNavSatFixType) fixes.push_back(t.name);
+  }
+  for (const BagTopic& t : info.topics) {
+    if (t.type != kPointCloud2Type) continue;
+    const std::string input = " --input " + quoted + " --topic " + t.name;
+    info.commands.push_back("lidar_slam run --config CONFIG.yaml" + input + " --out run");
+    for (const std::string& fix : fixes) {
+      info.commands.push_back("lidar_slam compare --config CONFIG.yaml" + input + " --gps " +
+                              quoted + " --gps-topic " + fix + " --out compare");
+    }
+  }
+}
+
 }  // namespace
 
 RecordingInfo inspect_recording(const std::string& path) {
@@ -114,6 +132,7 @@ RecordingInfo inspect_recording(const std::string& path) {
                             " --out run");
     break;
   }
+  add_cloud_commands(quoted, info);
   return info;
 }
 

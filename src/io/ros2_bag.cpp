@@ -12,8 +12,10 @@ namespace lidar_slam {
 struct Ros2Db3::Db {
   sqlite3* db = nullptr;
   sqlite3_stmt* messages = nullptr;
+  sqlite3_stmt* by_id = nullptr;
   ~Db() {
     if (messages != nullptr) sqlite3_finalize(messages);
+    if (by_id != nullptr) sqlite3_finalize(by_id);
     if (db != nullptr) sqlite3_close(db);
   }
 };
@@ -121,12 +123,32 @@ const BagTopic& Ros2Db3::find_topic(const std::string& name, const std::string& 
   throw_input_error(path_, -1, wanted + "; the bag holds: " + list_topics(topics_));
 }
 
-void Ros2Db3::start(const BagTopic& topic) {
+void Ros2Db3::start(const BagTopic& topic, std::size_t prefix_bytes) {
   if (db_->messages != nullptr) sqlite3_finalize(db_->messages);
+  // substr() of a blob is a blob: only the prefix is copied out of sqlite.
   db_->messages = prepare(db_->db, path_,
-                          "SELECT id, timestamp, data FROM messages WHERE topic_id = ? "
-                          "ORDER BY timestamp, id");
+                          "SELECT id, timestamp, CASE WHEN ?2 > 0 THEN substr(data, 1, ?2) "
+                          "ELSE data END FROM messages WHERE topic_id = ?1 ORDER BY timestamp, id");
   sqlite3_bind_int64(db_->messages, 1, topic.id);
+  sqlite3_bind_int64(db_->messages, 2, static_cast<sqlite3_int64>(prefix_bytes));
+}
+
+void Ros2Db3::read_message(std::int64_t id, BagMessage& m) {
+  if (db_->by_id == nullptr) {
+    db_->by_id = prepare(db_->db, path_, "SELECT timestamp, data FROM messages WHERE id = ?");
+  }
+  sqlite3_reset(db_->by_id);
+  sqlite3_bind_int64(db_->by_id, 1, id);
+  const int rc = sqlite3_step(db_->by_id);
+  if (rc == SQLITE_DONE)
+    throw_input_error(path_, -1, "message " + std::to_string(id) + " vanished");
+  if (rc != SQLITE_ROW) sql_fail(db_->db, path_, "reading message " + std::to_string(id));
+  m.id = id;
+  m.stamp_ns = sqlite3_column_int64(db_->by_id, 0);
+  const auto* blob = static_cast<const std::uint8_t*>(sqlite3_column_blob(db_->by_id, 1));
+  const int n = sqlite3_column_bytes(db_->by_id, 1);
+  m.data.assign(blob, blob + n);
+  sqlite3_reset(db_->by_id);
 }
 
 bool Ros2Db3::next(BagMessage& m) {

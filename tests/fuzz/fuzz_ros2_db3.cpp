@@ -1,5 +1,6 @@
-// libFuzzer target: a ROS 2 .db3 bag (sqlite3) of VelodyneScan messages: the topic listing,
-// the message stepping, the CDR reader and the packets inside.
+// libFuzzer target: a ROS 2 .db3 bag (sqlite3) of VelodyneScan or PointCloud2 messages: the
+// topic listing, the message stepping, the CDR reader and the packets or points inside; then
+// the same bag as a GPS log of NavSatFix messages.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -7,6 +8,7 @@
 #include "fuzz_input_file.h"
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/io/frame_source.h"
+#include "lidar_slam/io/gps_log.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = lidar_slam::fuzz::write_input("bag.db3", data, size);
@@ -17,6 +19,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       for (const lidar_slam::Point& p : scan.points) {
         if (!std::isfinite(p.x) || !std::isfinite(p.time)) __builtin_trap();
       }
+    }
+  } catch (const lidar_slam::Error&) {
+  }
+  try {
+    const lidar_slam::GpsLog log = lidar_slam::read_gps_log(path);
+    for (const lidar_slam::GpsFix& f : log.fixes) {
+      if (!f.enu.allFinite()) __builtin_trap();
     }
   } catch (const lidar_slam::Error&) {
   }

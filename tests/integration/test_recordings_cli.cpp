@@ -1,7 +1,9 @@
 // The recordings end to end through the executable: info and run on the HDL-32E capture and
-// the VLP-16 bag folder, exit 2 on a file that is no recording.
+// the VLP-16 bag folder, exit 2 on a file that is no recording; KITTI frames in a PointCloud2
+// bag written by tests/fixtures/write_ros2_bag.py give the poses the PCD folder gives.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -49,6 +51,31 @@ TEST(RecordingsCli, RunOnTheBagFolderAndInfoOnANonRecording) {
   const Outcome bad = run_cli({"info", kSource + "/README.md"});
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("README.md: not a recording"), std::string::npos) << bad.err;
+}
+
+TEST(RecordingsCli, KittiPointCloud2BagRunsToTheSamePosesAsThePcdFolder) {
+  const fs::path out = testing::scratch_dir("recordings_cli", "kitti_bag");
+  const std::string drive = std::string(LIDAR_SLAM_DATA_DIR) + "/kitti_2011_09_26_drive_0005";
+  const std::string bag = (out / "kitti.db3").string();
+  const std::string write =
+      "python3 " + kSource + "/tests/fixtures/write_ros2_bag.py kitti " + drive + " 4 " + bag;
+  ASSERT_EQ(std::system(write.c_str()), 0) << write;
+  const std::string config = kSource + "/configs/hdl64e_kitti.yaml";
+  const Outcome from_bag = run_cli({"run", "--quiet", "--config", config, "--input", bag, "--topic",
+                                    "/kitti/points", "--out", (out / "bag").string()});
+  ASSERT_EQ(from_bag.code, 0) << from_bag.err;
+  const Outcome from_pcd = run_cli({"run", "--quiet", "--config", config, "--input", drive,
+                                    "--frames", "0:4", "--out", (out / "pcd").string()});
+  ASSERT_EQ(from_pcd.code, 0) << from_pcd.err;
+  EXPECT_EQ(lines_in(out / "bag" / "trajectory.tum"), 4U);
+  for (const char* file : {"trajectory.tum", "trajectory.kitti", "times.txt"}) {
+    EXPECT_EQ(testing::bytes(out / "bag" / file), testing::bytes(out / "pcd" / file)) << file;
+  }
+  const Outcome wrong = run_cli({"run", "--quiet", "--config", config, "--input", bag, "--topic",
+                                 "/points", "--out", (out / "wrong").string()});
+  EXPECT_EQ(wrong.code, 2);
+  EXPECT_NE(wrong.err.find("no topic /points; the bag holds: /kitti/points"), std::string::npos)
+      << wrong.err;
 }
 
 }  // namespace

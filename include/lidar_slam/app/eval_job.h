@@ -14,8 +14,9 @@
 namespace lidar_slam {
 
 struct ReferenceRequest {
-  std::string gps;       ///< GPS log: OXTS folder (or drive folder), NMEA or CSV file
-  std::string gt_poses;  ///< or ground-truth poses (TUM, or KITTI with gt_times)
+  std::string gps;        ///< GPS log: OXTS folder (or drive folder), NMEA or CSV file
+  std::string gps_topic;  ///< bag topic of the NavSatFix messages; empty: the only one
+  std::string gt_poses;   ///< or ground-truth poses (TUM, or KITTI with gt_times)
   std::string gt_times;
   /// Extra folders searched for calib_imu_to_velo.txt (the sequence folder); the log's own
   /// drive folder is always searched first.

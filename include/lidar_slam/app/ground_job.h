@@ -15,6 +15,7 @@ namespace lidar_slam {
 
 struct GroundRequest {
   std::string input;       ///< sequence folder (see FrameSource)
+  std::string topic;       ///< bag topic of the frames (--topic); empty: the only one
   std::string labels_dir;  ///< per-frame .label files; empty = the sequence's own labels/ if any
   std::string out_dir;     ///< results folder (created)
   bool force = false;      ///< replace an earlier ground job's non-empty out_dir

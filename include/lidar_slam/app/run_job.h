@@ -14,6 +14,7 @@ struct RunRequest {
   std::string out_dir;          ///< results folder
   std::string ground_method;    ///< overrides config.ground.method when non-empty
   std::string times_file;       ///< optional explicit frame times
+  std::string topic;            ///< bag topic of the frames (--topic); empty: the only one
   std::size_t first_frame = 0;  ///< --frames A:B (B exclusive)
   std::size_t end_frame = std::numeric_limits<std::size_t>::max();
   std::size_t stride = 1;    ///< --stride N: every N-th frame on disk; --frames counts kept ones

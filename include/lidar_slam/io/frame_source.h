@@ -19,6 +19,8 @@ struct FrameSourceOptions {
   /// Keep every stride-th frame (0, N, 2N, ...) of the sequence, with its own time: a 10 Hz
   /// drive read at stride 5 is the same drive sensed at 2 Hz. 1 keeps every frame.
   std::size_t stride = 1;
+  /// Bag topic of the frames (--topic); empty picks the bag's only frame topic.
+  std::string topic;
 };
 
 /// Accepts: a folder of .bin or .pcd files; a KITTI raw drive folder (velodyne_points/data/);

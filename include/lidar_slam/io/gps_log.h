@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace lidar_slam {
@@ -67,7 +68,12 @@ struct GpsLog {
 };
 
 struct GpsReadOptions {
+  // Callers write {FixQuality::kNone}: the constructor keeps that form warning-free.
+  GpsReadOptions(FixQuality min_fix_ = FixQuality::kSingle, std::string topic_ = {})
+      : min_fix(min_fix_), topic(std::move(topic_)) {}
   FixQuality min_fix = FixQuality::kSingle;
+  /// Bag topic of the NavSatFix messages (--gps-topic); empty picks the bag's only one.
+  std::string topic;
 };
 
 /// Reasons used in GpsLog::dropped.
@@ -82,7 +88,8 @@ constexpr const char* kNotASentence = "not an NMEA sentence";
 
 /// Detects the format: a folder with data/*.txt + timestamps.txt (or a drive folder with
 /// oxts/) is OXTS; a .pcap/.pcapng file is a Velodyne capture whose position packets hold
-/// NMEA (velodyne_gps.h); a .pos file is an RTKLIB solution (rtklib_pos.h); a file whose
+/// NMEA (velodyne_gps.h); a .pos file is an RTKLIB solution (rtklib_pos.h); a ROS 2 .db3 bag
+/// (or its folder) holds sensor_msgs/msg/NavSatFix messages; a file whose
 /// lines start with '$' is NMEA; otherwise CSV with a
 /// header.
 GpsLog read_gps_log(const std::string& path, const GpsReadOptions& options = {});
@@ -91,6 +98,9 @@ GpsLog read_gps_log(const std::string& path, const GpsReadOptions& options = {})
 GpsLog read_oxts(const std::string& path, const GpsReadOptions& options = {});
 GpsLog read_nmea(const std::string& path, const GpsReadOptions& options = {});
 GpsLog read_gps_csv(const std::string& path, const GpsReadOptions& options = {});
+/// NavSatFix messages of a ROS 2 .db3 bag, stamped from their headers; a fix's `line` is its
+/// message's row id. Status -1 (no fix) is dropped as "no fix".
+GpsLog read_ros2_navsatfix(const std::string& path, const GpsReadOptions& options = {});
 
 /// The band of plausible heights in metres (ellipsoidal or above mean sea level): the lowest
 /// land, the Dead Sea shore at -430 m, plus the geoid's deepest undulation (-106 m) with margin;

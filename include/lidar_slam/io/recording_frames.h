@@ -26,12 +26,13 @@ class RecordingFrames {
 
 /// Options for the recording readers.
 struct RecordingOptions {
-  /// Topic holding the frames in a bag (empty: the only topic of a frame type).
+  /// Topic holding the frames in a bag (empty: the only PointCloud2 topic, else the only
+  /// VelodyneScan topic).
   std::string topic;
 };
 
 /// The frames of `path` when it is a recording file this tool reads (.pcap, .pcapng, a ROS 2
-/// .db3 bag of Velodyne packets), else nullptr (a folder of frame files, say).
+/// .db3 bag of PointCloud2 or Velodyne packets), else nullptr (a folder of frame files, say).
 std::unique_ptr<RecordingFrames> open_recording_frames(const std::string& path,
                                                        const RecordingOptions& options = {});
 

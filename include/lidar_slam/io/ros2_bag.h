@@ -38,10 +38,13 @@ class Ros2Db3 {
   /// Error listing the bag's topics otherwise.
   const BagTopic& find_topic(const std::string& name, const std::string& type) const;
 
-  /// Starts stepping through the messages of `topic` in time order.
-  void start(const BagTopic& topic);
+  /// Starts stepping through the messages of `topic` in time order. With `prefix_bytes` > 0
+  /// only that many first bytes of each message are read (an index pass over the headers).
+  void start(const BagTopic& topic, std::size_t prefix_bytes = 0);
   /// The next message of the started topic; false after the last.
   bool next(BagMessage& message);
+  /// The message of row id `id` (one named by an earlier next()); an input Error if absent.
+  void read_message(std::int64_t id, BagMessage& message);
 
  private:
   struct Db;

@@ -1,0 +1,64 @@
+// What reading frames from a ROS 2 .db3 bag of PointCloud2 costs against reading the same
+// KITTI drive 0005 scans as binary PCD files: the first 10 frames through FrameSource, the
+// bag written by tests/fixtures/write_ros2_bag.py into the build tree on first use. Needs the
+// unpacked data (`make data`) and python3.
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "lidar_slam/io/frame_source.h"
+
+namespace {
+
+constexpr std::size_t kFrames = 10;
+const std::string kDrive = std::string(LIDAR_SLAM_DATA_DIR) + "/kitti_2011_09_26_drive_0005";
+const std::string kBag = std::string(LIDAR_SLAM_DATA_DIR) + "/../bench_kitti_10.db3";
+
+bool bag_missing(benchmark::State& state) {
+  if (!std::filesystem::exists(kBag)) {
+    const std::string write = "python3 " + std::string(LIDAR_SLAM_SOURCE_DIR) +
+                              "/tests/fixtures/write_ros2_bag.py kitti " + kDrive + " " +
+                              std::to_string(kFrames) + " " + kBag;
+    if (std::system(write.c_str()) != 0) {
+      state.SkipWithError(("could not write " + kBag + " (unpack the data first)").c_str());
+      return true;
+    }
+  }
+  return false;
+}
+
+void read_frames(benchmark::State& state, const lidar_slam::FrameSource& source) {
+  lidar_slam::Scan scan;
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kFrames; ++i) {
+      source.read(i, scan);
+      benchmark::DoNotOptimize(scan.points.data());
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kFrames));
+}
+
+void BM_ReadPcdFrames(benchmark::State& state) {
+  if (bag_missing(state)) return;
+  read_frames(state, lidar_slam::FrameSource::open(kDrive));
+}
+BENCHMARK(BM_ReadPcdFrames)->Unit(benchmark::kMillisecond);
+
+void BM_ReadBagFrames(benchmark::State& state) {
+  if (bag_missing(state)) return;
+  read_frames(state, lidar_slam::FrameSource::open(kBag));
+}
+BENCHMARK(BM_ReadBagFrames)->Unit(benchmark::kMillisecond);
+
+// Opening the bag: the index pass over the 10 headers.
+void BM_OpenBag(benchmark::State& state) {
+  if (bag_missing(state)) return;
+  for (auto _ : state) benchmark::DoNotOptimize(lidar_slam::FrameSource::open(kBag).size());
+}
+BENCHMARK(BM_OpenBag)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
