@@ -9,6 +9,7 @@
 #include <limits>
 #include <vector>
 
+#include "lidar_slam/common/error.h"
 #include "point_cloud_io_detail.h"
 
 namespace lidar_slam {
@@ -60,6 +61,16 @@ double value_at(const std::uint8_t* point, const Slot& s, bool swap) {
       return load<double>(p, swap);
   }
 }
+
+// A value as float; NaN (a dropped point) beyond float's range, where the cast is undefined.
+float to_float(double v) {
+  return std::fabs(v) <= std::numeric_limits<float>::max()
+             ? static_cast<float>(v)
+             : std::numeric_limits<float>::quiet_NaN();
+}
+
+/// A sweep lasts well under a second; times spread wider are not one sweep's.
+constexpr double kMaxTimeSpreadS = 3600.0;
 
 struct Layout {
   Slot x, y, z, intensity, ring, time;
@@ -139,10 +150,10 @@ void decode_row(CdrReader& cdr, const Layout& l, const std::uint8_t* row, Scan& 
   for (std::uint32_t c = 0; c < l.width; ++c) {
     const std::uint8_t* at = row + std::size_t{c} * l.point_step;
     Point p;
-    p.x = static_cast<float>(value_at(at, l.x, l.swap));
-    p.y = static_cast<float>(value_at(at, l.y, l.swap));
-    p.z = static_cast<float>(value_at(at, l.z, l.swap));
-    if (l.intensity.present()) p.intensity = static_cast<float>(value_at(at, l.intensity, l.swap));
+    p.x = to_float(value_at(at, l.x, l.swap));
+    p.y = to_float(value_at(at, l.y, l.swap));
+    p.z = to_float(value_at(at, l.z, l.swap));
+    if (l.intensity.present()) p.intensity = to_float(value_at(at, l.intensity, l.swap));
     const double t = l.time.present() ? value_at(at, l.time, l.swap) : 0.0;
     if (l.time.present() && !std::isfinite(t)) p.x = std::numeric_limits<float>::quiet_NaN();
     const std::size_t before = scan.points.size();
@@ -157,7 +168,13 @@ void decode_row(CdrReader& cdr, const Layout& l, const std::uint8_t* row, Scan& 
 void set_times(const Layout& l, const std::vector<double>& times, Scan& scan) {
   if (times.empty()) return;
   const double scale = is_integer(l.time.type) ? 1e-9 : 1.0;
-  const double first = *std::min_element(times.begin(), times.end());
+  const auto [low, high] = std::minmax_element(times.begin(), times.end());
+  const double first = *low;
+  if ((*high - first) * scale > kMaxTimeSpreadS) {
+    throw_input_error(scan.path, -1,
+                      "per-point times spread over " + std::to_string((*high - first) * scale) +
+                          " s: not the times of one sweep");
+  }
   for (std::size_t i = 0; i < times.size(); ++i) {
     scan.points[i].time = static_cast<float>((times[i] - first) * scale);
   }
@@ -198,7 +215,10 @@ CloudTimeField decode_point_cloud2(CdrReader& cdr, Scan& scan) {
   scan.has_time = l.time.present();
   thread_local std::vector<double> times;
   times.clear();
-  for (std::uint32_t r = 0; r < l.height; ++r) {
+  // A cloud of width 0 has no rows to visit, however large its height (fuzz_point_cloud2
+  // finding: height 2^32 - 1 of width 0 looped for minutes).
+  const std::uint32_t rows = l.width == 0 ? 0 : l.height;
+  for (std::uint32_t r = 0; r < rows; ++r) {
     decode_row(cdr, l, data + std::size_t{r} * l.row_step, scan, times);
   }
   set_times(l, times, scan);

@@ -7,11 +7,14 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "expect_input_error.h"
 #include "lidar_slam/io/frame_source.h"
 #include "lidar_slam/io/gps_log.h"
 #include "lidar_slam/io/ros2_frames.h"
+#include "lidar_slam/io/ros_messages.h"
 #include "scratch_dir.h"
 
 namespace lidar_slam {
@@ -63,11 +66,14 @@ TEST(Ros2Clouds, EveryLayoutReadsAsThePlainCloud) {
   }
 }
 
-TEST(Ros2Clouds, NanPointsAreDroppedAndCountedAndAMissingZIsAnError) {
+TEST(Ros2Clouds, NanAndOutOfRangePointsAreDroppedAndCountedAndAMissingZIsAnError) {
   const std::string bag = write_bag("layouts", "layouts.db3");
   const Scan holes = first_frame(bag, "/not_dense");
   EXPECT_EQ(holes.points.size(), 54U);
   EXPECT_EQ(holes.dropped_nonfinite, 6U);
+  const Scan far = first_frame(bag, "/far_float64");  // 1e300 m does not fit a float
+  EXPECT_EQ(far.points.size(), 54U);
+  EXPECT_EQ(far.dropped_nonfinite, 6U);
   const Error e = input_error_of([&] { first_frame(bag, "/no_z"); });
   EXPECT_TRUE(contains(e.what(), "layouts.db3")) << e.what();
   EXPECT_TRUE(contains(e.what(), "without fields x, y and z")) << e.what();
@@ -104,6 +110,26 @@ TEST(Ros2Clouds, NavSatFixStatusAndCovariance) {
   EXPECT_DOUBLE_EQ(log.fixes[1].lat_deg, 48.1001);
   options.min_fix = FixQuality::kDgps;
   EXPECT_EQ(read_gps_log(bag, options).fixes.size(), 2U);
+}
+
+// fuzz_point_cloud2 finding 1: a cloud of width 0 and a height near 2^32 looped over every
+// empty row (minutes under the sanitizers); a width-0 cloud now visits no row.
+TEST(Ros2Clouds, FuzzFinding1WidthZeroWithAHugeHeightEndsAtOnce) {
+  std::ifstream in(std::string(LIDAR_SLAM_SOURCE_DIR) +
+                       "/tests/fuzz/corpus/fuzz_point_cloud2/finding1_width0_height_max.cdr",
+                   std::ios::binary);
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                        std::istreambuf_iterator<char>());
+  ASSERT_FALSE(bytes.empty());
+  Scan scan;
+  try {
+    CdrReader cdr(bytes.data(), bytes.size(), "finding1.cdr", "message 1");
+    read_ros_header(cdr);
+    decode_point_cloud2(cdr, scan);
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kInput) << e.what();
+  }
+  EXPECT_TRUE(scan.points.empty());
 }
 
 TEST(Ros2Clouds, KittiFramesFromABagEqualTheSameFramesAsPcd) {
