@@ -164,6 +164,7 @@ CompareOutcome run_compare(const Config& config, const CompareRequest& request) 
     m.hz = s.hz;
     m.frames = s.frames;
     m.status = s.status;
+    m.moving_note = s.moving_note;
     m.result = evaluate(s.trajectory, reference, settings);
     out.runs.push_back(std::move(m));
   }
@@ -180,7 +181,7 @@ CompareOutcome run_compare(const Config& config, const CompareRequest& request) 
     const std::string label = m.status == "ok" ? m.method : m.method + " (" + m.status + ")";
     out.rows.push_back(make_drift_row(label, m.result, m.hz));
     drifts.push_back({m.method, m.result.drift.drift_pct});
-    named.push_back({m.method, &m.result});
+    named.push_back({m.method, &m.result, m.moving_note});
   }
   out.gate = check_drift(drifts, request.max_drift_pct, baseline ? &*baseline : nullptr,
                          baseline ? out.sequence : std::string());

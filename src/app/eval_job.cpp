@@ -264,7 +264,7 @@ EvalOutcome run_eval(const Config& config, const EvalRequest& request) {
     // Written beside --out and swapped in when whole (common/atomic_file.h).
     StagedFolder staged(request.out_dir, request.force, "result.json", UnfinishedFolder::kDiscard);
     const std::string& dir = staged.dir();
-    const NamedResult named{request.method, &out.result};
+    const NamedResult named{request.method, &out.result, {}};
     const std::string title = "eval: " + fs::path(request.trajectory).filename().string();
     write_result_files(dir, named, out.gate, title);
     write_text_file((fs::path(dir) / "config.yaml").string(), dump_config(config));

@@ -3,6 +3,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <iostream>
@@ -95,6 +96,8 @@ struct RunState {
   std::size_t degenerate = 0;
   std::size_t skipped = 0;
   std::size_t mapped = 0;
+  /// Per frame, the share of its non-ground feature points dropped as moving.
+  std::vector<double> moving_share;
   TrackHealth health;
 };
 
@@ -110,6 +113,9 @@ nlohmann::json health_json(const TrackHealth& h) {
                         {"degraded_share_limit", kDegradedShare},
                         {"odometry_failed_frames", h.odometry_failed_frames()},
                         {"odometry_failed_share_limit", kOdometryFailedShare},
+                        {"degenerate_share_limit", kDegenerateShare},
+                        {"map_degenerate_share_limit", kMapDegenerateShare},
+                        {"mostly_moving_share", kMostlyMovingShare},
                         {"causes", causes}};
   out["lost"] = h.lost() ? nlohmann::json{{"frame", h.lost_frame()}, {"reason", h.lost_reason()}}
                          : nlohmann::json(nullptr);
@@ -126,6 +132,28 @@ std::string health_warning(const TrackHealth& h) {
   if (h.lost())
     line += "; track lost at frame " + std::to_string(h.lost_frame()) + ": " + h.lost_reason();
   return line;
+}
+
+/// The share of each frame's non-ground feature points dropped as moving with the vehicle:
+/// the mean, the largest and the frames past kMostlyMovingShare.
+std::string moving_note(const std::vector<double>& shares, bool filtering, std::size_t first) {
+  if (!filtering) return "moving-point filter off (moving.enabled), no point dropped as moving";
+  double sum = 0.0;
+  std::size_t worst = 0;
+  std::size_t mostly = 0;
+  for (std::size_t i = 0; i < shares.size(); ++i) {
+    sum += shares[i];
+    if (shares[i] > shares[worst]) worst = i;
+    mostly += shares[i] > kMostlyMovingShare ? 1 : 0;
+  }
+  if (shares.empty()) return "no frame";
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "%.1f %% of the non-ground feature points dropped as moving per frame on average, "
+                "most %.1f %% (frame %zu); %zu of %zu frames over %.0f %%",
+                100.0 * sum / static_cast<double>(shares.size()), 100.0 * shares[worst],
+                first + worst, mostly, shares.size(), 100.0 * kMostlyMovingShare);
+  return text;
 }
 
 /// What the run took the sensor to be, where each value came from, and what the data showed.
@@ -171,6 +199,8 @@ nlohmann::json run_json(const RunRequest& request, const FrameSource& source, co
       {"path_length_m", summary.path_length_m},
       {"peak_rss_mb", peak_rss_mb()},
       {"sensor", sensor_json(state.sensor)},
+      {"moving_share_per_frame", state.moving_share},
+      {"moving_note", summary.moving_note},
   };
   out.update(health_json(state.health));
   return out;
@@ -274,6 +304,7 @@ RunSummary run_slam(const Config& base_config, const RunRequest& request) {
       state.degenerate += e.degenerate ? 1 : 0;
       state.skipped += e.skipped ? 1 : 0;
       state.mapped += e.mapped ? 1 : 0;
+      state.moving_share.push_back(e.moving_share);
       state.health.add(i, source.stamps()[i], e);
       state.trajectory.push_back({source.stamps()[i], e.pose});
       progress.update(state.trajectory.size());
@@ -297,6 +328,7 @@ RunSummary run_slam(const Config& base_config, const RunRequest& request) {
   summary.complete = summary.frames == end - first;
   summary.status = state.health.status();
   summary.degradation = state.health.causes_text();
+  summary.moving_note = moving_note(state.moving_share, config.moving.enabled, first);
   const std::string warning = health_warning(state.health);
   if (!warning.empty()) std::cerr << warning << "\n";
   write_outputs(dir, config, request, source, state, pipeline, summary, first, end);

@@ -77,7 +77,7 @@ void write_sequence(const SequenceResults& s, const fs::path& out) {
   fs::create_directories(dir, ec);
   if (ec) throw_input_error(dir.string(), -1, "cannot create the folder: " + ec.message());
   std::vector<NamedResult> named;
-  for (const Scored& r : s.scored) named.push_back({r.label, &r.result});
+  for (const Scored& r : s.scored) named.push_back({r.label, &r.result, {}});
   const std::string title = "study: " + s.name;
   // Without the wall-clock column: the cells' rates depend on the machine's load.
   write_text_file((dir / "table.md").string(), drift_table_markdown(s.rows, false));

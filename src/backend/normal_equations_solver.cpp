@@ -24,7 +24,8 @@ constexpr double kGradientTolerance = 1e-10;
 constexpr double kParameterTolerance = 1e-8;
 
 /// rho(s) of a squared residual norm s and its slope, as Ceres' HuberLoss and CauchyLoss
-/// define them. Both have rho'' <= 0, for which Ceres' corrector reduces to scaling residual
+/// define them, and Geman-McClure's c^2 s / (c^2 + s) (GemanMcClureLoss, pose_solver.cpp).
+/// All have rho'' <= 0, for which Ceres' corrector reduces to scaling residual
 /// and Jacobian by sqrt(rho'): iteratively reweighted least squares with weight rho'.
 class RobustLoss {
  public:
@@ -35,8 +36,11 @@ class RobustLoss {
       kind_ = Kind::kHuber;
     } else if (name == "cauchy") {
       kind_ = Kind::kCauchy;
+    } else if (name == "geman_mcclure") {
+      kind_ = Kind::kGemanMcClure;
     } else {
-      throw Error(ErrorKind::kInput, "unknown robust loss '" + name + "' (none | huber | cauchy)");
+      throw Error(ErrorKind::kInput,
+                  "unknown robust loss '" + name + "' (none | huber | cauchy | geman_mcclure)");
     }
   }
 
@@ -46,6 +50,8 @@ class RobustLoss {
         return s <= c2_ ? s : 2.0 * c_ * std::sqrt(s) - c2_;
       case Kind::kCauchy:
         return c2_ * std::log1p(s / c2_);
+      case Kind::kGemanMcClure:
+        return c2_ * s / (c2_ + s);
       case Kind::kNone:
         break;
     }
@@ -58,6 +64,10 @@ class RobustLoss {
         return s <= c2_ ? 1.0 : c_ / std::sqrt(s);
       case Kind::kCauchy:
         return 1.0 / (1.0 + s / c2_);
+      case Kind::kGemanMcClure: {
+        const double q = c2_ / (c2_ + s);
+        return q * q;
+      }
       case Kind::kNone:
         break;
     }
@@ -65,7 +75,7 @@ class RobustLoss {
   }
 
  private:
-  enum class Kind { kNone, kHuber, kCauchy };
+  enum class Kind { kNone, kHuber, kCauchy, kGemanMcClure };
   Kind kind_ = Kind::kNone;
   double c2_, c_;
 };

@@ -56,10 +56,22 @@ void corrected_query(const TimedQuery& timed, const Eigen::Isometry3d& sweep_mot
 }  // namespace
 
 SlamPipeline::SlamPipeline(const Config& config)
-    : config_(config), odometry_(config.odometry), map_(config.mapping) {}
+    : config_(config), odometry_(config.odometry), map_(config.mapping), moving_(config.moving) {}
 
-FrameEstimate SlamPipeline::process(const Features& input) {
+FrameEstimate SlamPipeline::process(const Features& scan) {
   FrameEstimate estimate;
+  // Points moving with the vehicle are found against the whole last scan, then kept out of
+  // every registration and of the map.
+  Features input;
+  if (config_.moving.enabled) {
+    input = scan;
+    estimate.moving_share = moving_.remove_moving(input, velocity_);
+    moving_.keep_as_reference(scan);
+  }
+  return process_static(config_.moving.enabled ? input : scan, estimate);
+}
+
+FrameEstimate SlamPipeline::process_static(const Features& input, FrameEstimate& estimate) {
   // De-skew takes the velocity of the last mapped poses: scan-to-scan odometry alone is too
   // noisy for it (frame-to-frame errors of 20 % on VLP-16), and a sweep corrected with the
   // wrong velocity is deformed differently every frame, which hurts more than the steady

@@ -14,11 +14,30 @@
 namespace lidar_slam {
 namespace {
 
+/// rho(s) = c^2 s / (c^2 + s): a residual far beyond c pulls with a weight falling as
+/// (c^2 / s)^2, so a cluster that does not fit the static map stops steering the pose
+/// instead of pulling with Huber's constant force (KISS-ICP's kernel). Ceres has none.
+class GemanMcClureLoss final : public ceres::LossFunction {
+ public:
+  explicit GemanMcClureLoss(double scale) : c2_(scale * scale) {}
+  void Evaluate(double s, double rho[3]) const override {
+    const double d = c2_ + s;
+    rho[0] = c2_ * s / d;
+    rho[1] = c2_ * c2_ / (d * d);
+    rho[2] = -2.0 * rho[1] / d;
+  }
+
+ private:
+  double c2_;
+};
+
 std::unique_ptr<ceres::LossFunction> make_loss(const std::string& name, double scale) {
   if (name == "none" || scale <= 0.0) return nullptr;
   if (name == "huber") return std::make_unique<ceres::HuberLoss>(scale);
   if (name == "cauchy") return std::make_unique<ceres::CauchyLoss>(scale);
-  throw Error(ErrorKind::kInput, "unknown robust loss '" + name + "' (none | huber | cauchy)");
+  if (name == "geman_mcclure") return std::make_unique<GemanMcClureLoss>(scale);
+  throw Error(ErrorKind::kInput,
+              "unknown robust loss '" + name + "' (none | huber | cauchy | geman_mcclure)");
 }
 
 /// J^T J over the free parameters, from Ceres' Jacobian at the current parameter values.

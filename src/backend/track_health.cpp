@@ -21,6 +21,10 @@ const char* cause_name(FrameCause cause) {
       return "degenerate";
     case FrameCause::kImplausibleMotion:
       return "implausible_motion";
+    case FrameCause::kMostlyMoving:
+      return "mostly_moving";
+    case FrameCause::kMapDegenerate:
+      return "map_degenerate";
     case FrameCause::kCount:
       break;
   }
@@ -29,7 +33,8 @@ const char* cause_name(FrameCause cause) {
 
 bool degrades(FrameCause cause) {
   return cause == FrameCause::kUnregistered || cause == FrameCause::kMapUnmatched ||
-         cause == FrameCause::kNonFinite || cause == FrameCause::kImplausibleMotion;
+         cause == FrameCause::kNonFinite || cause == FrameCause::kImplausibleMotion ||
+         cause == FrameCause::kMostlyMoving;
 }
 
 std::string TrackHealth::implausible_step(double stamp, const Eigen::Isometry3d& pose) const {
@@ -76,6 +81,9 @@ void TrackHealth::add(std::size_t index, double stamp, const FrameEstimate& e) {
   has[static_cast<std::size_t>(FrameCause::kMapUnmatched)] = e.mapped && !e.mapping.updated;
   has[static_cast<std::size_t>(FrameCause::kNonFinite)] = e.non_finite;
   has[static_cast<std::size_t>(FrameCause::kDegenerate)] = e.degenerate;
+  has[static_cast<std::size_t>(FrameCause::kMapDegenerate)] =
+      e.mapped && e.mapping.weak_directions > 0;
+  has[static_cast<std::size_t>(FrameCause::kMostlyMoving)] = e.moving_share > kMostlyMovingShare;
   const std::string implausible = frames_ > 0 ? implausible_step(stamp, e.pose) : std::string();
   has[static_cast<std::size_t>(FrameCause::kImplausibleMotion)] = !implausible.empty();
   bool any = false;
@@ -103,8 +111,11 @@ void TrackHealth::add(std::size_t index, double stamp, const FrameEstimate& e) {
 
 std::string TrackHealth::status() const {
   const auto n = static_cast<double>(frames_);
-  const bool degraded = static_cast<double>(degraded_) > kDegradedShare * n ||
-                        static_cast<double>(odometry_failed_) > kOdometryFailedShare * n;
+  const bool degraded =
+      static_cast<double>(degraded_) > kDegradedShare * n ||
+      static_cast<double>(odometry_failed_) > kOdometryFailedShare * n ||
+      static_cast<double>(count(FrameCause::kDegenerate)) > kDegenerateShare * n ||
+      static_cast<double>(count(FrameCause::kMapDegenerate)) > kMapDegenerateShare * n;
   return lost_ || degraded ? "degraded" : "ok";
 }
 

@@ -135,12 +135,12 @@ KeyNotes filled_by_preset(const Config& config) {
 /// The string keys that name one of a few choices (the ones `choice` does not read).
 template <class Fail>
 void validate_choices(const Config& c, const Fail& fail) {
-  const std::set<std::string> losses{"none", "huber", "cauchy"};
+  const std::set<std::string> losses{"none", "huber", "cauchy", "geman_mcclure"};
   for (const auto& [key, loss] : {std::pair{std::string("mapping"), c.mapping.robust_loss},
                                   std::pair{std::string("odometry"), c.odometry.robust_loss}}) {
     if (!losses.count(loss)) {
       fail({key + ".robust_loss"},
-           key + ".robust_loss '" + loss + "' is not one of none, huber, cauchy");
+           key + ".robust_loss '" + loss + "' is not one of none, huber, cauchy, geman_mcclure");
     }
   }
   for (const auto& [key, solver] : {std::pair{std::string("mapping"), c.mapping.solver},

@@ -132,6 +132,21 @@ std::string error_over_distance_svg(const std::vector<NamedResult>& results,
   return render_svg_plot(series, o);
 }
 
+namespace {
+
+/// The runs' notes, one line each, under the error-over-distance plot.
+void run_notes_section(std::ostream& out, const std::vector<NamedResult>& results) {
+  bool any = false;
+  for (const NamedResult& nr : results) {
+    if (nr.run_note.empty()) continue;
+    out << "- " << nr.method << ": " << nr.run_note << "\n";
+    any = true;
+  }
+  if (any) out << "\n";
+}
+
+}  // namespace
+
 std::string eval_report_markdown(const NamedResult& result, const GateResult& gate,
                                  const ReportContext& context) {
   std::ostringstream out;
@@ -156,6 +171,7 @@ std::string compare_report_markdown(const std::vector<NamedResult>& results,
          "[table.csv](table.csv) and [table.json](table.json); every other file is "
          "byte-identical between runs.\n\n"
       << "![trajectories](trajectories.svg)\n\n![error over distance](error_over_distance.svg)\n\n";
+  run_notes_section(out, results);
   gate_section(out, gate);
   for (const auto& nr : results) {
     out << "## " << nr.method << "\n\n";

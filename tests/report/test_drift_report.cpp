@@ -70,9 +70,26 @@ TEST(DriftReport, ReportNamesAlignmentReferenceAndGate) {
   EXPECT_NE(cmp.find("## lego"), std::string::npos);
 }
 
+// Issue 24: the share of points a run dropped as moving is said under the error plot.
+TEST(DriftReport, CompareReportSaysEachRunsNoteUnderTheErrorPlot) {
+  const EvalResult a = result(1.02);
+  GateResult gate = check_drift({{"lego", a.drift.drift_pct}}, 0.0, nullptr, "");
+  ReportContext ctx{"compare demo", "lidar_slam compare ...", {}, {}};
+  const std::string cmp =
+      compare_report_markdown({{"lego", &a, "12.5 % dropped as moving"}, {"gpf", &a}},
+                              {make_drift_row("lego", a, 3.0)}, gate, ctx);
+  const std::size_t plot = cmp.find("![error over distance](error_over_distance.svg)");
+  const std::size_t note = cmp.find("- lego: 12.5 % dropped as moving\n");
+  ASSERT_NE(plot, std::string::npos);
+  ASSERT_NE(note, std::string::npos) << cmp;
+  EXPECT_LT(plot, note);
+  EXPECT_EQ(cmp.find("- gpf:"), std::string::npos);  // no note, no line
+}
+
 TEST(DriftReport, UnwritablePathIsAnInputError) {
   EXPECT_THROW(write_text_file("/nonexistent-dir/x.md", "x"), Error);
-  const std::string path = ::testing::TempDir() + "/drift_report_test_" + std::to_string(::getpid()) + ".txt";
+  const std::string path =
+      ::testing::TempDir() + "/drift_report_test_" + std::to_string(::getpid()) + ".txt";
   write_text_file(path, "abc\n");
   std::ifstream in(path);
   std::string text;

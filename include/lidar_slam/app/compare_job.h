@@ -40,6 +40,7 @@ struct MethodRun {
   double hz = 0.0;
   std::size_t frames = 0;
   std::string status = "ok";  ///< the run's health (RunSummary::status)
+  std::string moving_note;    ///< RunSummary::moving_note
   EvalResult result;
 };
 

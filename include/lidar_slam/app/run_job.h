@@ -36,6 +36,8 @@ struct RunSummary {
   bool complete = false;      ///< false when interrupted
   std::string status = "ok";  ///< "ok" or "degraded" (backend/track_health.h)
   std::string degradation;    ///< the degraded frames' causes with counts, "none" when none
+  /// One line on the points dropped as moving with the vehicle (moving_note in run_job.cpp).
+  std::string moving_note;
   Trajectory trajectory;
 };
 

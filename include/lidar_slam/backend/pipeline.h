@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "lidar_slam/backend/local_map.h"
+#include "lidar_slam/backend/moving_points.h"
 #include "lidar_slam/backend/scan_to_map.h"
 #include "lidar_slam/backend/two_step_odometry.h"
 #include "lidar_slam/config/config.h"
@@ -21,6 +22,9 @@ struct FrameEstimate {
   bool degenerate = false;  ///< weak directions were projected out
   bool skipped = false;     ///< a registration kept its prior (too few features, bad solve)
   bool non_finite = false;  ///< the estimate was not finite: the last pose was kept
+  /// Share of the scan's non-ground feature points dropped as moving with the vehicle
+  /// (MovingPointFilter), in [0, 1].
+  double moving_share = 0.0;
   double odometry_ms = 0.0;
   double mapping_ms = 0.0;
 };
@@ -35,6 +39,8 @@ class SlamPipeline {
   std::size_t frames() const { return frames_; }
 
  private:
+  /// process() of the scan without its moving points.
+  FrameEstimate process_static(const Features& input, FrameEstimate& estimate);
   /// Scan-to-scan motion from the odometry's prior; the pose it gives with the map correction.
   void run_odometry(const Features& matched, FrameEstimate& estimate);
   /// Scan-to-map refinement of estimate.pose: of `clouds` (the split of `input`), or with
@@ -51,6 +57,7 @@ class SlamPipeline {
   Config config_;
   TwoStepOdometry odometry_;
   LocalMap map_;
+  MovingPointFilter moving_;
   std::size_t frames_ = 0;
   Eigen::Isometry3d last_motion_ = Eigen::Isometry3d::Identity();  ///< odometry's prior
   Eigen::Isometry3d velocity_ = Eigen::Isometry3d::Identity();     ///< last pose step, for de-skew

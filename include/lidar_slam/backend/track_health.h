@@ -19,10 +19,12 @@ enum class FrameCause {
   kOdometryFewFeatures,  ///< odometry kept its prior: too few residuals
   kOdometryFallback,     ///< odometry's solution was not finite, the prior replaced it
   kDegenerate,           ///< weak directions were projected out
+  kMapDegenerate,        ///< of those, the scan-to-map solve had weak directions
   kUnregistered,         ///< odometry kept its prior and no map match replaced it
   kMapUnmatched,         ///< scan-to-map ran and kept the prediction
   kNonFinite,            ///< the pose was not finite and the last one was kept
   kImplausibleMotion,    ///< the step left what the previous step and a vehicle allow
+  kMostlyMoving,         ///< more than kMostlyMovingShare of the scan was dropped as moving
   kCount
 };
 
@@ -38,6 +40,18 @@ constexpr double kDegradedShare = 0.05;
 /// from a constant-velocity guess. The offroad trail's gpf run (0.32 % drift) has 19 % such
 /// frames; a 20 Hz HDL-32E read with 1800 columns, 98 %.
 constexpr double kOdometryFailedShare = 0.5;
+/// Share of frames with weak directions (odometry or map) above which the run is degraded: a
+/// degenerate frame is often the projection doing its job (the demo: 10 %, the offroad trail,
+/// 0.456 % drift: 55 %), but a run degenerate nearly throughout (a real drive in dense
+/// traffic: 77 of 78 frames, 66 % drift, issue 24) was never constrained in some direction.
+constexpr double kDegenerateShare = 0.9;
+/// Share of frames whose scan-to-map solve had weak directions above which the run is
+/// degraded: the map is what holds the drift down. The offroad trail has 27 %; a truck
+/// alongside on a highway (70 % drift) 70 %, KITTI 0005 in a synthetic jam (77 %) 87 %.
+constexpr double kMapDegenerateShare = 0.5;
+/// A scan more than this share of whose non-ground points moved with the vehicle
+/// (MovingPointFilter) is kMostlyMoving: what is left to register is a minority.
+constexpr double kMostlyMovingShare = 0.5;
 /// Consecutive scan-to-map runs without a match after which the track is lost.
 constexpr int kLostUnmatchedFrames = 3;
 /// A step may differ from the previous one (scaled to its interval) by this much plus what
@@ -61,8 +75,9 @@ class TrackHealth {
   const std::string& lost_reason() const { return lost_reason_; }
   /// Frames whose odometry kept its prior or fell back.
   std::size_t odometry_failed_frames() const { return odometry_failed_; }
-  /// "degraded" when lost, or past kDegradedShare degraded or kOdometryFailedShare
-  /// odometry-failed frames; else "ok".
+  /// "degraded" when lost, or past kDegradedShare degraded (kMostlyMoving degrades),
+  /// kOdometryFailedShare odometry-failed, kDegenerateShare degenerate or
+  /// kMapDegenerateShare map-degenerate frames; else "ok".
   std::string status() const;
   /// The causes seen with their frame counts: "few_features 38, map_unmatched 2".
   std::string causes_text() const;

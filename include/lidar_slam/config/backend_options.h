@@ -15,7 +15,7 @@ struct OdometryOptions {
   double nearest_sq_dist = 25.0;        ///< m^2, k-d tree gate
   double degeneracy_eigenvalue = 10.0;  ///< directions weaker than this are not moved along
   bool deskew = false;                  ///< constant-velocity de-skew (off for KITTI, pre-deskewed)
-  std::string robust_loss = "huber";    ///< none | huber | cauchy
+  std::string robust_loss = "huber";    ///< none | huber | cauchy | geman_mcclure
   double robust_loss_scale = 0.1;       ///< metres
   /// Minimiser of each step: normal_equations (the default), Ceres' Levenberg-Marquardt
   /// written on the 6x6 normal equations, which takes the same steps (test_pose_solver) at
@@ -36,7 +36,7 @@ void visit(V& v, OdometryOptions& o) {
   v.field("nearest_sq_dist", o.nearest_sq_dist, "m^2, correspondence gate", 0.0, 1e6);
   v.field("degeneracy_eigenvalue", o.degeneracy_eigenvalue, "weak-direction threshold", 0.0, 1e9);
   v.field("deskew", o.deskew, "constant-velocity de-skew");
-  v.field("robust_loss", o.robust_loss, "none | huber | cauchy");
+  v.field("robust_loss", o.robust_loss, "none | huber | cauchy | geman_mcclure");
   v.field("robust_loss_scale", o.robust_loss_scale, "metres", 0.0, 100.0);
   v.field("solver", o.solver, "ceres | normal_equations");
   v.field("reuse_searches", o.reuse_searches, "rank kept k-d tree neighbours again (same results)");
@@ -56,7 +56,7 @@ struct MappingOptions {
   /// campus_slopes 0.155 -> 0.120 %, offroad_atv (1000 frames) 0.545 -> 0.379 %, demo 0.100
   /// -> 0.146 % (docs/ALGORITHMS.md).
   double corner_leaf = 0.4;
-  double surf_leaf = 0.4;         ///< metres
+  double surf_leaf = 0.4;  ///< metres
   /// Leaves of the current scan's clouds matched against the map. Coarser than the map's:
   /// the map keeps detail, the scan only needs enough well-spread residuals, and matching
   /// cost grows with their number (HDL-64E gives ~17k less-flat points a sweep).
@@ -119,7 +119,7 @@ void visit(V& v, MappingOptions& o) {
           1.0);
   v.field("max_line_distance", o.max_line_distance, "metres, edge-to-line gate", 0.0, 100.0);
   v.field("ground_weight", o.ground_weight, "ground residual weight", 0.0, 1000.0);
-  v.field("robust_loss", o.robust_loss, "none | huber | cauchy");
+  v.field("robust_loss", o.robust_loss, "none | huber | cauchy | geman_mcclure");
   v.field("robust_loss_scale", o.robust_loss_scale, "metres", 0.0, 100.0);
   v.field("max_iterations", o.max_iterations, "scan-to-map iterations", 1.0, 1000.0);
   v.field("reassociate_every", o.reassociate_every, "iterations between re-association", 1.0,
@@ -128,6 +128,29 @@ void visit(V& v, MappingOptions& o) {
   v.field("min_residuals", o.min_residuals, "fewer residuals skip the update", 0.0, 1e6);
   v.field("degeneracy_eigenvalue", o.degeneracy_eigenvalue, "weak-direction threshold", 0.0, 1e9);
   v.field("solver", o.solver, "ceres | normal_equations");
+}
+
+/// Points that move with the vehicle (a truck alongside, a car queueing ahead) fit the last
+/// scan with no motion at all and outnumber the static world in dense traffic: left in, they
+/// pull every registration towards standing still (issue 24). A non-ground point is taken as
+/// moving when it lies on the last scan where it was (no motion) but not where the constant-
+/// velocity prediction puts it; the prediction must move it far enough for the two to differ.
+/// Off by default: it is not better everywhere (docs/ALGORITHMS.md: offroad_atv 0.456 ->
+/// 0.600 %, KITTI 0005 with a car and a truck keeping pace 0.684 -> 0.913 %).
+struct MovingOptions {
+  bool enabled = false;  ///< drop moving points from odometry, map matching and keyframes
+  /// Metres: a point "lies on" the last scan when its nearest point there is this close.
+  double match_distance = 0.1;
+  /// The prediction must move the point at least this many times match_distance; slower,
+  /// the two hypotheses cannot be told apart and every point is kept.
+  double min_shift_ratio = 3.0;
+};
+
+template <class V>
+void visit(V& v, MovingOptions& o) {
+  v.field("enabled", o.enabled, "drop points that move with the vehicle");
+  v.field("match_distance", o.match_distance, "metres, nearest-point gate", 0.0, 10.0);
+  v.field("min_shift_ratio", o.min_shift_ratio, "prediction shift over match_distance", 1.0, 100.0);
 }
 
 }  // namespace lidar_slam

@@ -22,6 +22,7 @@ struct Config {
   FeatureOptions features;
   OdometryOptions odometry;
   MappingOptions mapping;
+  MovingOptions moving;
   EvalOptions eval;
 };
 
@@ -36,6 +37,7 @@ void visit(V& v, Config& c) {
   v.section("features", c.features, "LOAM features");
   v.section("odometry", c.odometry, "two-step scan-to-scan odometry");
   v.section("mapping", c.mapping, "scan-to-map refinement");
+  v.section("moving", c.moving, "points moving with the vehicle");
   v.section("eval", c.eval, "evaluation against a reference");
 }
 

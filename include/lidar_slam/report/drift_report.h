@@ -2,6 +2,7 @@
 // The human-readable outputs of `eval` and `compare`: the top-view and error-over-distance
 // plots and report.md. Text in, text out; writing files is the caller's business.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lidar_slam/eval/drift_table.h"
@@ -11,8 +12,13 @@
 namespace lidar_slam {
 
 struct NamedResult {
+  NamedResult(std::string method_name, const EvalResult* eval, std::string note = {})
+      : method(std::move(method_name)), result(eval), run_note(std::move(note)) {}
   std::string method;
   const EvalResult* result = nullptr;
+  /// A line the report prints under the error-over-distance plot (empty: none), e.g. the
+  /// share of points the run dropped as moving.
+  std::string run_note;
 };
 
 /// Top view (x east / y north of the reference frame, metres) of the reference, taken from the
