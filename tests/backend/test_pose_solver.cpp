@@ -74,7 +74,7 @@ PoseSolveOptions options(const std::string& solver, const std::string& loss) {
 
 TEST(PoseSolver, BothMinimisersFindTheTruthWithEveryLoss) {
   const Problem p = make_problem(true, 0.0, 0.0, 1);
-  for (const std::string loss : {"none", "huber", "cauchy"}) {
+  for (const std::string loss : {"none", "huber", "cauchy", "geman_mcclure"}) {
     for (const std::string solver : {"ceres", "normal_equations"}) {
       const PoseSolveResult r = solve_pose(Pose6::Zero(), p.lines, p.planes, options(solver, loss));
       ASSERT_TRUE(r.finite);
@@ -87,7 +87,7 @@ TEST(PoseSolver, BothMinimisersFindTheTruthWithEveryLoss) {
 TEST(PoseSolver, MinimisersAgreeOnNoisyProblemsWithOutliers) {
   for (std::uint32_t seed = 1; seed <= 5; ++seed) {
     const Problem p = make_problem(true, 0.02, 0.1, seed);
-    for (const std::string loss : {"huber", "cauchy"}) {
+    for (const std::string loss : {"huber", "cauchy", "geman_mcclure"}) {
       const PoseSolveResult a =
           solve_pose(Pose6::Zero(), p.lines, p.planes, options("ceres", loss));
       const PoseSolveResult b =
