@@ -47,10 +47,10 @@ if [[ "${LIDAR_SLAM_SKIP_SANITIZERS:-0}" != 1 ]]; then
   # code the short runs miss): SLAM over the whole 154-frame KITTI drive (KittiRun) and over
   # the long simulated drives of tests/app/test_simulated_drift.cpp, 1-2 min each under ASan;
   # Snakemake's run of a study, whose cells are the commands Study.Interrupted... runs; the
-  # traffic standstill runs (Traffic.*; the filter itself is covered by MovingPoints.*).
+  # traffic standstill runs (TrafficStandstill.*; the filter itself is covered by MovingPoints.*).
   # FuzzRegressionOxts.UnlistableDataFolder runs a child with no file descriptors left, in which
   # UBSan's own vptr check cannot work (a false 'invalid vptr'): it runs in the Release stage.
-  slow='^(Traffic\.|FuzzRegressionOxts\.UnlistableDataFolder|KittiRun\.|SimulatedDrift\.|EveryMethod/CorridorDegeneracy\.|DistortedSweeps\.|Study\.Snakemake|SensorAuto\.(Hdl32e|ExplicitColumns))'
+  slow='^(TrafficStandstill\.|FuzzRegressionOxts\.UnlistableDataFolder|KittiRun\.|SimulatedDrift\.|EveryMethod/CorridorDegeneracy\.|DistortedSweeps\.|Study\.Snakemake|SensorAuto\.(Hdl32e|ExplicitColumns))'
   labels=$(IFS='|' && echo "${layers[*]}")
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir "$asan" --output-on-failure -j2 --timeout 1200 -L "^($labels)\$" -E "$slow"

@@ -7,6 +7,7 @@
 #include "command_line.h"
 #include "commands.h"
 #include "config_arg.h"
+#include "eval_option_args.h"
 #include "json_output.h"
 #include "lidar_slam/app/compare_backends.h"
 #include "lidar_slam/app/compare_job.h"
@@ -19,20 +20,12 @@ namespace {
 
 struct CompareArgs {
   std::string config, methods = "lego,refined,gpf", frames;
-  std::string backends;  ///< --backends: empty runs the config's own back end
-  // Each starts at the built-in eval option, so that --help shows the real default; a
-  // config's eval section replaces it unless the option is given.
-  std::string reference = EvalOptions{}.reference, align = EvalOptions{}.align;
-  double first_metres = EvalOptions{}.first_metres;    ///< m
-  double clock_offset = EvalOptions{}.clock_offset_s;  ///< s
-  double max_gap = EvalOptions{}.max_gap_s;            ///< s
+  std::string backends;    ///< --backends: empty runs the config's own back end
+  EvalOptionArgs scoring;  ///< the options eval shares
   double max_drift_pct = 0.0;
-  CLI::Option* options[5] = {};  // reference, align, first-metres, clock-offset, max-gap
   CLI::Option* max_drift = nullptr;
   bool strict = false;  ///< exit 4 when a run is degraded or lost
   bool json = false;    ///< print table.json on stdout instead of the summary
-  std::string attitude;
-  CLI::Option* start_attitude = nullptr;
   CompareRequest request;
 };
 
@@ -98,26 +91,7 @@ Action add_compare_command(CLI::App& app) {
   sub->add_option("--frames", a->frames, "A:B, frames A to B-1 of the sequence");
   sub->add_option("--stride", r.stride, "use every N-th frame (10 Hz at 5: 2 Hz)")
       ->check(CLI::PositiveNumber);
-  a->options[0] = sub->add_option("--reference", a->reference, "OXTS: ins (velocities) | gps")
-                      ->check(CLI::IsMember({"ins", "gps"}));
-  a->options[1] =
-      sub->add_option(
-             "--align", a->align,
-             "auto | origin | start-attitude | first-metres | se3 | sim3 | none (as given)")
-          ->check(CLI::IsMember(
-              {"auto", "origin", "start-attitude", "first-metres", "se3", "sim3", "none"}));
-  a->options[2] = sub->add_option(
-      "--first-metres", a->first_metres,
-      "path length fitted by first-metres alignment (m; default: the config's eval.first_metres)");
-  a->start_attitude = sub->add_option(
-      "--start-attitude", a->attitude,
-      "roll,pitch[,yaw] of the vehicle at the start (deg), for a position-only reference");
-  a->options[3] =
-      sub->add_option("--clock-offset", a->clock_offset,
-                      "added to trajectory times (s; default: the config's eval.clock_offset_s)");
-  a->options[4] = sub->add_option(
-      "--max-gap", a->max_gap,
-      "reject frames between fixes farther apart (s; default: the config's eval.max_gap_s)");
+  a->scoring.add_to(*sub);
   a->max_drift = sub->add_option("--max-drift-pct", a->max_drift_pct,
                                  "gate: a drift above this % is a regression (exit 3)")
                      ->default_str("");  // no gate unless given
@@ -139,14 +113,7 @@ Action add_compare_command(CLI::App& app) {
     if (!a->frames.empty()) parse_frames(a->frames, req);
     const std::string config_file = config_path(a->config, req.input);
     Config config = load_config_arg(config_file);
-    EvalOverrides o;
-    if (*a->options[0]) o.reference = a->reference;
-    if (*a->options[1]) o.align = a->align;
-    if (*a->options[2]) o.first_metres = a->first_metres;
-    if (*a->start_attitude) o.start_attitude = a->attitude;
-    if (*a->options[3]) o.clock_offset_s = a->clock_offset;
-    if (*a->options[4]) o.max_gap_s = a->max_gap;
-    apply_eval_overrides(config, o);
+    apply_eval_overrides(config, a->scoring.given());
     if (*a->max_drift) req.max_drift_pct = a->max_drift_pct;
     req.config_file = config_file;
     req.command_line = recorded_command();

@@ -4,6 +4,7 @@
 #include "command_line.h"
 #include "commands.h"
 #include "config_arg.h"
+#include "eval_option_args.h"
 #include "lidar_slam/app/eval_job.h"
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/config/config.h"
@@ -14,18 +15,11 @@ namespace {
 
 struct EvalArgs {
   std::string config;
-  // Each starts at the built-in eval option, so that --help shows the real default; a
-  // config's eval section replaces it unless the option is given.
-  std::string reference = EvalOptions{}.reference, align = EvalOptions{}.align;
-  double first_metres = EvalOptions{}.first_metres;    ///< m
-  double clock_offset = EvalOptions{}.clock_offset_s;  ///< s
-  double max_gap = EvalOptions{}.max_gap_s;            ///< s
-  double rpe_delta = EvalOptions{}.rpe_delta_m;        ///< m
+  EvalOptionArgs scoring;                        ///< the options compare shares
+  double rpe_delta = EvalOptions{}.rpe_delta_m;  ///< m (the built-in default, shown by --help)
+  CLI::Option* rpe_delta_option = nullptr;
   double max_drift_pct = 0.0;
-  CLI::Option* options[6] = {};  // reference, align, first-metres, clock-offset, max-gap, rpe
   CLI::Option* max_drift = nullptr;
-  std::string attitude;
-  CLI::Option* start_attitude = nullptr;
   bool json = false;  ///< print result.json on stdout instead of the summary
   EvalRequest request;
 };
@@ -52,28 +46,10 @@ Action add_eval_command(CLI::App& app) {
   auto* gt = sub->add_option("--gt-poses", r.reference.gt_poses, "ground-truth poses (TUM/KITTI)");
   gps->excludes(gt);
   sub->add_option("--gt-times", r.reference.gt_times, "times for a KITTI ground-truth file");
-  a->options[0] = sub->add_option("--reference", a->reference, "OXTS: ins (velocities) | gps")
-                      ->check(CLI::IsMember({"ins", "gps"}));
-  a->options[1] =
-      sub->add_option(
-             "--align", a->align,
-             "auto | origin | start-attitude | first-metres | se3 | sim3 | none (as given)")
-          ->check(CLI::IsMember(
-              {"auto", "origin", "start-attitude", "first-metres", "se3", "sim3", "none"}));
-  a->options[2] = sub->add_option(
-      "--first-metres", a->first_metres,
-      "path length fitted by first-metres alignment (m; default: the config's eval.first_metres)");
-  a->start_attitude = sub->add_option(
-      "--start-attitude", a->attitude,
-      "roll,pitch[,yaw] of the vehicle at the start (deg), for a position-only reference");
-  a->options[3] =
-      sub->add_option("--clock-offset", a->clock_offset,
-                      "added to trajectory times (s; default: the config's eval.clock_offset_s)");
-  a->options[4] = sub->add_option(
-      "--max-gap", a->max_gap,
-      "reject frames between fixes farther apart (s; default: the config's eval.max_gap_s)");
-  a->options[5] = sub->add_option("--rpe-delta", a->rpe_delta,
-                                  "RPE segment length (m; default: the config's eval.rpe_delta_m)");
+  a->scoring.add_to(*sub);
+  a->rpe_delta_option =
+      sub->add_option("--rpe-delta", a->rpe_delta,
+                      "RPE segment length (m; default: the config's eval.rpe_delta_m)");
   sub->add_flag("--estimate-clock-offset", r.estimate_clock_offset,
                 "search the clock offset minimising the ATE, around --clock-offset");
   sub->add_option("--clock-search-range", r.clock_search.range_s,
@@ -94,14 +70,8 @@ Action add_eval_command(CLI::App& app) {
       throw_usage_error("eval needs a reference: --gps LOG or --gt-poses FILE");
     }
     Config config = a->config.empty() ? Config{} : load_config_arg(a->config);
-    EvalOverrides o;
-    if (*a->options[0]) o.reference = a->reference;
-    if (*a->options[1]) o.align = a->align;
-    if (*a->options[2]) o.first_metres = a->first_metres;
-    if (*a->start_attitude) o.start_attitude = a->attitude;
-    if (*a->options[3]) o.clock_offset_s = a->clock_offset;
-    if (*a->options[4]) o.max_gap_s = a->max_gap;
-    if (*a->options[5]) o.rpe_delta_m = a->rpe_delta;
+    EvalOverrides o = a->scoring.given();
+    if (*a->rpe_delta_option) o.rpe_delta_m = a->rpe_delta;
     apply_eval_overrides(config, o);
     if (*a->max_drift) req.max_drift_pct = a->max_drift_pct;
     req.config_file = a->config;

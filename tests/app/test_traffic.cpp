@@ -115,7 +115,7 @@ nlohmann::json run_json(const fs::path& run_dir) {
 }
 
 // Measured 2026-12-21: 4.5 mm with the shipped config, 5.7 mm with the moving-point filter.
-TEST(Traffic, StandingAtTheLightWhileATruckPassesTheEstimateStaysPut) {
+TEST(TrafficStandstill, StandingAtTheLightWhileATruckPassesTheEstimateStaysPut) {
   const fs::path shipped = run("shipped");
   EXPECT_LT(drift_while_stopped(shipped), 0.02);
   const nlohmann::json r = run_json(shipped);
@@ -124,7 +124,7 @@ TEST(Traffic, StandingAtTheLightWhileATruckPassesTheEstimateStaysPut) {
   EXPECT_NE(r["moving_note"].get<std::string>().find("filter off"), std::string::npos);
 }
 
-TEST(Traffic, WithTheMovingPointFilterItStaysPutAndSaysWhatItDropped) {
+TEST(TrafficStandstill, WithTheMovingPointFilterItStaysPutAndSaysWhatItDropped) {
   const fs::path filtered = run("filtered", "enabled: false  # drop points that move",
                                 "enabled: true  # drop points that move");
   EXPECT_LT(drift_while_stopped(filtered), 0.02);
