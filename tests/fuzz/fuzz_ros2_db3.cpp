@@ -16,8 +16,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const lidar_slam::FrameSource source = lidar_slam::FrameSource::open(path);
     for (std::size_t i = 0; i < source.size(); ++i) {
       const lidar_slam::Scan scan = source.read(i);
+      // A point's time is NaN by contract when the cloud carries no time field.
       for (const lidar_slam::Point& p : scan.points) {
-        if (!std::isfinite(p.x) || !std::isfinite(p.time)) __builtin_trap();
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) __builtin_trap();
+        if (scan.has_time && !std::isfinite(p.time)) __builtin_trap();
       }
     }
   } catch (const lidar_slam::Error&) {
