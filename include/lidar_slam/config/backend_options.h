@@ -1,7 +1,8 @@
 #pragma once
 // Options of the back end: two-step odometry and scan-to-map mapping.
 // The defaults are ours (`backend: lidar_slam`); `backend: lego_loam` sets LeGO-LOAM's values
-// (shared/reference/lego_loam.md sections 5-6) through backend_preset.h.
+// (shared/reference/lego_loam.md sections 5-6) through backend_preset.h. Why each default
+// differs from LeGO's, with the figure that decided it: docs/ALGORITHMS.md, "Back-end presets".
 #include <string>
 
 #include "lidar_slam/config/field.h"
@@ -9,17 +10,16 @@
 namespace lidar_slam {
 
 struct OdometryOptions {
-  int max_iterations = 25;              ///< per step
+  int max_iterations = 25;              ///< Levenberg-Marquardt iterations per step, in all
   int reassociate_every = 5;            ///< iterations between correspondence searches
-  int min_residuals = 10;               ///< a step with fewer keeps its prior (LeGO: 10)
+  int min_residuals = 10;               ///< a step with fewer residuals keeps its prior
   double nearest_sq_dist = 25.0;        ///< m^2, k-d tree gate
   double degeneracy_eigenvalue = 10.0;  ///< directions weaker than this are not moved along
   bool deskew = false;                  ///< constant-velocity de-skew (off for KITTI, pre-deskewed)
   std::string robust_loss = "huber";    ///< none | huber | cauchy | geman_mcclure
   double robust_loss_scale = 0.1;       ///< metres
-  /// Minimiser of each step: normal_equations (the default), Ceres' Levenberg-Marquardt
-  /// written on the 6x6 normal equations, which takes the same steps (test_pose_solver) at
-  /// about half the odometry's time; or ceres itself.
+  /// Minimiser of each step: normal_equations (Ceres' Levenberg-Marquardt written on the 6x6
+  /// normal equations, the same steps: test_pose_solver) or ceres itself.
   std::string solver = "normal_equations";
   /// At a re-association a point ranks the k-d tree neighbours kept from its last search
   /// again instead of searching, when they provably hold its nearest (FeatureSearches): the
@@ -44,19 +44,14 @@ void visit(V& v, OdometryOptions& o) {
 
 struct MappingOptions {
   bool enabled = true;
-  int every_n_frames = 1;  ///< scan-to-map cadence (LeGO: about every 4th 10 Hz frame)
-  /// Metres between keyframes. LeGO takes 0.3; 0.6 (a keyframe every frame or two at
-  /// off-road speeds) drifts less on the simulated drives and updates the map less often
-  /// (offroad_atv, 1000 frames: 0.50 % against 0.79 %, 153 against 145 frames/s).
+  int every_n_frames = 1;  ///< scan-to-map cadence: every N-th frame is refined against the map
+  /// Metres the vehicle moves between keyframes (a keyframe every frame or two at off-road
+  /// speeds).
   double keyframe_distance = 0.6;
   double keyframe_radius = 50.0;  ///< metres, local map from keyframes within this
-  int max_keyframes = 50;         ///< bound on local-map keyframes
-  /// Metres, the edge map's voxel. LeGO takes 0.2; at 0.4 (what the HDL-64E config already
-  /// used) edge queries scan fewer points, and two of the three simulated drives drift less:
-  /// campus_slopes 0.155 -> 0.120 %, offroad_atv (1000 frames) 0.545 -> 0.379 %, demo 0.100
-  /// -> 0.146 % (docs/ALGORITHMS.md).
-  double corner_leaf = 0.4;
-  double surf_leaf = 0.4;  ///< metres
+  int max_keyframes = 50;         ///< most keyframes in the local map (the newest are kept)
+  double corner_leaf = 0.4;       ///< metres, voxel of the edge map
+  double surf_leaf = 0.4;         ///< metres, voxel of the surface and ground maps
   /// Leaves of the current scan's clouds matched against the map. Coarser than the map's:
   /// the map keeps detail, the scan only needs enough well-spread residuals, and matching
   /// cost grows with their number (HDL-64E gives ~17k less-flat points a sweep).
@@ -73,32 +68,29 @@ struct MappingOptions {
   /// Metres: edge points farther than this from their map line at the current estimate are
   /// not matched (0: LOAM's ungated matching). See MapMatchOptions::max_line_distance.
   double max_line_distance = 0.3;
-  /// Weight of a ground plane residual against the others. Ground is the one surface seen
-  /// all around the vehicle at every frame and, after ground extraction, the cleanest; the
-  /// other surfaces (crowns, wall-ring traces) carry small viewpoint-dependent biases that
-  /// add up to pitch drift (measured on the simulator: campus_slopes 4.0 % -> 0.24 % over 200
-  /// frames; docs/ALGORITHMS.md). 1 is LeGO's equal weighting.
+  /// Weight of a ground plane residual against the others (1: all weighed alike, as LeGO).
+  /// Ground is the one surface seen all around the vehicle at every frame and, after ground
+  /// extraction, the cleanest; the other surfaces (crowns, wall-ring traces) carry small
+  /// viewpoint-dependent biases that add up to pitch drift.
   double ground_weight = 10.0;
   /// Robust loss of the scan-to-map solve (none | huber | cauchy) and its scale, metres.
   /// Tighter than the odometry's: the map match starts close, so a residual of several
   /// centimetres is more likely a wrong correspondence than a pose error.
   std::string robust_loss = "huber";
   double robust_loss_scale = 0.05;
-  /// LM iterations in all (LeGO: 10): three associations of two. Two associations (4) are a
-  /// fifth faster but drift more over long drives (offroad_atv, 1000 frames: 1.28 % against
-  /// 0.50 %; KITTI 0005: 0.614 % against 0.577 %).
+  /// Levenberg-Marquardt iterations of a scan-to-map solve, in all: with reassociate_every 2,
+  /// three associations of two.
   int max_iterations = 6;
   int reassociate_every = 2;  ///< LM iterations between map correspondence searches
   /// At a re-association a scan point ranks the map candidates of its last search again
   /// instead of searching, whenever they provably hold its k nearest (CloudMatcher): the
-  /// results are the same bits, and a frame of the simulated campus takes a quarter less
-  /// time (11.3 -> 8.4 ms). false searches every point at every association, to check that.
+  /// results are the same bits. false searches every point at every association, to check
+  /// that.
   bool reuse_searches = true;
-  int min_residuals = 50;
-  double degeneracy_eigenvalue = 100.0;
-  /// Minimiser of each association: normal_equations (the default: the same
-  /// Levenberg-Marquardt steps as Ceres, several times faster on a few thousand residuals;
-  /// bench_pose_solver) or ceres.
+  int min_residuals = 50;                ///< a frame with fewer residuals keeps its odometry pose
+  double degeneracy_eigenvalue = 100.0;  ///< directions weaker than this are not moved along
+  /// Minimiser of each association: normal_equations (the same Levenberg-Marquardt steps as
+  /// Ceres on the 6x6 normal equations) or ceres.
   std::string solver = "normal_equations";
 };
 
@@ -135,8 +127,8 @@ void visit(V& v, MappingOptions& o) {
 /// pull every registration towards standing still (issue 24). A non-ground point is taken as
 /// moving when it lies on the last scan where it was (no motion) but not where the constant-
 /// velocity prediction puts it; the prediction must move it far enough for the two to differ.
-/// Off by default: it is not better everywhere (docs/ALGORITHMS.md: offroad_atv 0.456 ->
-/// 0.600 %, KITTI 0005 with a car and a truck keeping pace 0.684 -> 0.913 %).
+/// Off by default: it is not better on every sequence (docs/ALGORITHMS.md, "Points moving with
+/// the vehicle").
 struct MovingOptions {
   bool enabled = false;  ///< drop moving points from odometry, map matching and keyframes
   /// Metres: a point "lies on" the last scan when its nearest point there is this close.
