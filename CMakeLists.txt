@@ -52,6 +52,12 @@ find_path(PCAP_INCLUDE_DIR pcap/pcap.h REQUIRED)
 find_library(PCAP_LIBRARY NAMES pcap REQUIRED)
 # ROS 2 .db3 bags (libsqlite3-dev).
 find_package(SQLite3 REQUIRED)
+# MCAP bags: zstd- and lz4-compressed chunks (libzstd-dev, liblz4-dev), CRC-32 (zlib1g-dev).
+find_path(ZSTD_INCLUDE_DIR zstd.h REQUIRED)
+find_library(ZSTD_LIBRARY NAMES zstd REQUIRED)
+find_path(LZ4_INCLUDE_DIR lz4frame.h REQUIRED)
+find_library(LZ4_LIBRARY NAMES lz4 REQUIRED)
+find_package(ZLIB REQUIRED)
 add_library(lidar_slam_pcl INTERFACE)
 target_include_directories(lidar_slam_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIR} ${FLANN_INCLUDE_DIR}
                            ${Boost_INCLUDE_DIRS})
@@ -77,7 +83,7 @@ endfunction()
 lidar_slam_layer(common Eigen3::Eigen)
 lidar_slam_layer(config ls_common yaml-cpp)
 lidar_slam_layer(io ls_config lidar_slam_pcl ${GeographicLib_LIBRARIES} ${PCAP_LIBRARY}
-                  SQLite::SQLite3)
+                  SQLite::SQLite3 ${ZSTD_LIBRARY} ${LZ4_LIBRARY} ZLIB::ZLIB)
 lidar_slam_layer(frontend ls_io)
 lidar_slam_layer(backend ls_frontend Ceres::ceres lidar_slam_pcl)
 lidar_slam_layer(eval ls_io nlohmann_json::nlohmann_json)

@@ -70,7 +70,7 @@ Action add_compare_command(CLI::App& app) {
          "--config", a->config,
          "config YAML shared by every run; - reads standard input; default: INPUT/config.yaml")
       ->check(config_file_check());
-  sub->add_option("--input", r.input, "sequence folder or recording (.pcap, .db3)")
+  sub->add_option("--input", r.input, "sequence folder or recording (.pcap, .db3, .mcap)")
       ->required()
       ->check(CLI::ExistingPath);
   sub->add_option("--times", r.times_file, "explicit frame times")->check(CLI::ExistingFile);

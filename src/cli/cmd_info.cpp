@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -8,11 +9,28 @@
 namespace lidar_slam::cli {
 namespace {
 
+// Nanoseconds of bag time as "12.345 s".
+std::string seconds(std::int64_t ns) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%.3f s", static_cast<double>(ns) * 1e-9);
+  return text;
+}
+
 void print_info(const RecordingInfo& info) {
   std::cout << info.path << ": " << info.format << "\n";
+  std::int64_t first = 0, last = 0;
   for (const BagTopic& t : info.topics) {
-    std::cout << "  topic " << t.name << "  " << t.type << "  " << t.messages << " messages\n";
+    std::cout << "  topic " << t.name << "  " << t.type << "  " << t.messages << " messages";
+    if (t.messages > 0) {
+      std::cout << " over " << seconds(t.last_ns - t.first_ns);
+      first = first == 0 ? t.first_ns : std::min(first, t.first_ns);
+      last = std::max(last, t.last_ns);
+    }
+    std::cout << "\n";
   }
+  if (last > 0)
+    std::cout << "  duration " << seconds(last - first) << " (bag time, first to last message)\n";
+  if (!info.bag_note.empty()) std::cout << "  note: " << info.bag_note << "\n";
   if (!info.sensor.empty()) {
     char span[96];
     std::snprintf(span, sizeof span, "%.3f s", info.last_stamp - info.first_stamp);
@@ -37,7 +55,7 @@ Action add_info_command(CLI::App& app) {
   auto path = std::make_shared<std::string>();
   CLI::App* sub = app.add_subcommand(
       "info", "what a recording holds (topics, sensor, sweeps, GPS) and how to run on it");
-  sub->add_option("file", *path, "a Velodyne .pcap or a ROS 2 .db3 bag")
+  sub->add_option("file", *path, "a Velodyne .pcap or a ROS 2 bag (.db3, .mcap or its folder)")
       ->required()
       ->check(CLI::ExistingPath);
   return [path] {

@@ -55,7 +55,8 @@ Action add_run_command(CLI::App& app) {
   sub->add_option("--config", args->config,
                   "YAML config (see configs/; - reads standard input; default: INPUT/config.yaml)")
       ->check(config_file_check());
-  sub->add_option("--input", args->request.input, "sequence folder or recording (.pcap, .db3)")
+  sub->add_option("--input", args->request.input,
+                  "sequence folder or recording (.pcap, .db3, .mcap)")
       ->required();
   sub->add_option("--ground", args->request.ground_method, "ground method: lego | refined | gpf")
       ->check(CLI::IsMember({"lego", "refined", "gpf"}));

@@ -196,6 +196,7 @@ GpsLog read_gps_log(const std::string& path, const GpsReadOptions& options) {
   if (ext == ".pcap" || ext == ".pcapng") return read_velodyne_pcap_gps(path, options);
   if (ext == ".pos") return read_rtklib_pos(path, options);
   if (ext == ".db3") return read_ros2_navsatfix(path, options);
+  if (ext == ".mcap") return read_ros2_navsatfix(path, options);  // ROS 2's MCAP storage
   return starts_like_nmea(path) ? read_nmea(path, options) : read_gps_csv(path, options);
 }
 

@@ -1,16 +1,17 @@
-// GPS from the sensor_msgs/msg/NavSatFix messages of a ROS 2 .db3 bag.
+// GPS from the sensor_msgs/msg/NavSatFix messages of a ROS 2 bag (.db3 or .mcap).
 #include <cstdio>
 
 #include "lidar_slam/common/error.h"
+#include "lidar_slam/io/bag_reader.h"
 #include "lidar_slam/io/cdr_reader.h"
 #include "lidar_slam/io/gps_log.h"
-#include "lidar_slam/io/ros2_bag.h"
 #include "lidar_slam/io/ros_messages.h"
 
 namespace lidar_slam {
 
 GpsLog read_ros2_navsatfix(const std::string& path, const GpsReadOptions& options) {
-  Ros2Db3 bag(path);
+  const std::unique_ptr<BagReader> reader = open_bag(path);
+  BagReader& bag = *reader;
   const BagTopic& topic = bag.find_topic(options.topic, kNavSatFixType);
   if (topic.type != kNavSatFixType) {
     throw_input_error(bag.path(), -1,
@@ -42,6 +43,7 @@ GpsLog read_ros2_navsatfix(const std::string& path, const GpsReadOptions& option
   }
   accept_fixes(candidates, options, log);
   log.notes.push_back("NavSatFix messages of " + topic.name + ", stamped from their headers");
+  if (!bag.note().empty()) log.notes.push_back(bag.note());
   if (unknown_sigma > 0) {
     log.notes.push_back(std::to_string(unknown_sigma) +
                         " fixes with covariance type unknown: accuracy unknown");

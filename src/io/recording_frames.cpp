@@ -24,6 +24,7 @@ std::unique_ptr<RecordingFrames> open_recording_frames(const std::string& path,
     return std::make_unique<VelodyneSweeps>(open_pcap_packets(path));
   }
   if (ext == ".db3") return open_ros2_frames(path, options.topic);
+  if (ext == ".mcap") return open_ros2_frames(path, options.topic);  // ROS 2's MCAP storage
   return nullptr;
 }
 

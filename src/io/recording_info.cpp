@@ -117,14 +117,15 @@ RecordingInfo inspect_recording(const std::string& path) {
     return info;
   }
   std::error_code ec;
-  if (ext != ".db3" && !std::filesystem::is_directory(path, ec)) {
+  if (ext != ".db3" && ext != ".mcap" && !std::filesystem::is_directory(path, ec)) {
     throw_input_error(path, -1,
-                      "not a recording lidar_slam reads (.pcap, .pcapng, a ROS 2 .db3 bag or "
-                      "its folder)");
+                      "not a recording lidar_slam reads (.pcap, .pcapng, a ROS 2 .db3 or .mcap "
+                      "bag or its folder)");
   }
-  const Ros2Db3 bag(path);
-  info.format = "ROS 2 bag (sqlite3)";
-  info.topics = bag.topics();
+  const std::unique_ptr<BagReader> bag = open_bag(path);
+  info.format = std::string("ROS 2 bag (") + (bag_file_of(path).storage) + ")";
+  info.topics = bag->topics();
+  info.bag_note = bag->note();
   for (const BagTopic& t : info.topics) {
     if (t.type != "velodyne_msgs/msg/VelodyneScan") continue;
     add_sweeps(VelodyneSweeps(open_ros2_velodyne_packets(path, t.name)), info);

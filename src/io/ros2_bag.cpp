@@ -1,8 +1,6 @@
 #include "lidar_slam/io/ros2_bag.h"
 
 #include <sqlite3.h>
-#include <yaml-cpp/yaml.h>
-
 #include <filesystem>
 
 #include "lidar_slam/common/error.h"
@@ -24,28 +22,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A bag folder names its storage files in metadata.yaml (relative_file_paths).
+// A bag folder names its storage file in metadata.yaml (bag_file_of).
 std::string db3_of(const std::string& path) {
-  std::error_code ec;
-  if (!fs::is_directory(path, ec)) return path;
-  const fs::path meta = fs::path(path) / "metadata.yaml";
-  if (!fs::is_regular_file(meta, ec)) {
-    throw_input_error(path, -1, "folder without metadata.yaml: not a ROS 2 bag");
+  const BagFile file = bag_file_of(path);
+  if (file.storage != "sqlite3") {
+    throw_input_error(file.path, -1, "storage '" + file.storage + "' is not sqlite3");
   }
-  try {
-    const YAML::Node info = YAML::LoadFile(meta.string())["rosbag2_bagfile_information"];
-    const std::string storage = info["storage_identifier"].as<std::string>("");
-    if (storage != "sqlite3") {
-      throw_input_error(meta.string(), -1, "storage '" + storage + "' is not sqlite3");
-    }
-    const YAML::Node files = info["relative_file_paths"];
-    if (!files || files.size() != 1) {
-      throw_input_error(meta.string(), -1, "a bag split over several files is not read yet");
-    }
-    return (fs::path(path) / files[0].as<std::string>()).string();
-  } catch (const YAML::Exception& e) {
-    throw_input_error(meta.string(), e.mark.line + 1, std::string("not valid YAML: ") + e.what());
-  }
+  return file.path;
 }
 
 [[noreturn]] void sql_fail(sqlite3* db, const std::string& path, const std::string& doing) {
@@ -74,10 +57,15 @@ std::vector<BagTopic> read_topics(sqlite3* db, const std::string& path) {
   }
   sqlite3_finalize(s);
   if (rc != SQLITE_DONE) sql_fail(db, path, "reading topics");
-  s = prepare(db, path, "SELECT topic_id, COUNT(*) FROM messages GROUP BY topic_id");
+  s = prepare(db, path,
+              "SELECT topic_id, COUNT(*), MIN(timestamp), MAX(timestamp) FROM messages "
+              "GROUP BY topic_id");
   while ((rc = sqlite3_step(s)) == SQLITE_ROW) {
     for (BagTopic& t : topics) {
-      if (t.id == sqlite3_column_int64(s, 0)) t.messages = sqlite3_column_int64(s, 1);
+      if (t.id != sqlite3_column_int64(s, 0)) continue;
+      t.messages = sqlite3_column_int64(s, 1);
+      t.first_ns = sqlite3_column_int64(s, 2);
+      t.last_ns = sqlite3_column_int64(s, 3);
     }
   }
   sqlite3_finalize(s);
@@ -86,16 +74,6 @@ std::vector<BagTopic> read_topics(sqlite3* db, const std::string& path) {
 }
 
 }  // namespace
-
-std::string list_topics(const std::vector<BagTopic>& topics) {
-  if (topics.empty()) return "no topics";
-  std::string out;
-  for (const BagTopic& t : topics) {
-    if (!out.empty()) out += ", ";
-    out += t.name + " (" + t.type + ", " + std::to_string(t.messages) + " messages)";
-  }
-  return out;
-}
 
 Ros2Db3::Ros2Db3(const std::string& path) : db_(std::make_unique<Db>()), path_(db3_of(path)) {
   std::error_code ec;
@@ -107,21 +85,6 @@ Ros2Db3::Ros2Db3(const std::string& path) : db_(std::make_unique<Db>()), path_(d
 }
 
 Ros2Db3::~Ros2Db3() = default;
-
-const BagTopic& Ros2Db3::find_topic(const std::string& name, const std::string& type) const {
-  const BagTopic* found = nullptr;
-  std::size_t of_type = 0;
-  for (const BagTopic& t : topics_) {
-    if (!name.empty() && t.name == name) return t;
-    if (name.empty() && t.type == type) {
-      found = &t;
-      ++of_type;
-    }
-  }
-  if (name.empty() && of_type == 1) return *found;
-  const std::string wanted = name.empty() ? "no single topic of type " + type : "no topic " + name;
-  throw_input_error(path_, -1, wanted + "; the bag holds: " + list_topics(topics_));
-}
 
 void Ros2Db3::start(const BagTopic& topic, std::size_t prefix_bytes) {
   if (db_->messages != nullptr) sqlite3_finalize(db_->messages);

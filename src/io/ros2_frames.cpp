@@ -1,12 +1,12 @@
-// Frames of a ROS 2 .db3 bag. PointCloud2 topics are indexed by their headers alone (the
+// Frames of a ROS 2 bag (.db3 or .mcap). PointCloud2 topics are indexed by their headers alone (the
 // first 12 bytes of each message), and a frame's message is read when the frame is.
 #include "lidar_slam/io/ros2_frames.h"
 
 #include <mutex>
 
 #include "lidar_slam/common/error.h"
+#include "lidar_slam/io/bag_reader.h"
 #include "lidar_slam/io/cdr_reader.h"
-#include "lidar_slam/io/ros2_bag.h"
 #include "lidar_slam/io/ros_messages.h"
 #include "lidar_slam/io/velodyne_sweeps.h"
 
@@ -18,7 +18,7 @@ constexpr std::size_t kHeaderStampBytes = 12;  // encapsulation, stamp.sec, stam
 
 class CloudFrames : public RecordingFrames {
  public:
-  CloudFrames(std::unique_ptr<Ros2Db3> bag, BagTopic topic)
+  CloudFrames(std::unique_ptr<BagReader> bag, BagTopic topic)
       : bag_(std::move(bag)), topic_(std::move(topic)) {
     index();
   }
@@ -67,9 +67,10 @@ class CloudFrames : public RecordingFrames {
       throw_input_error(bag_->path(), -1, "topic " + topic_.name + " has no messages");
     time_source_ = "PointCloud2 header stamps of " + topic_.name + " (" +
                    std::to_string(ids_.size()) + " messages)";
+    if (!bag_->note().empty()) time_source_ += "; " + bag_->note();
   }
 
-  std::unique_ptr<Ros2Db3> bag_;
+  std::unique_ptr<BagReader> bag_;
   BagTopic topic_;
   std::vector<std::int64_t> ids_;
   std::vector<double> stamps_;
@@ -79,7 +80,7 @@ class CloudFrames : public RecordingFrames {
 };
 
 // The topic an empty --topic means: the only PointCloud2 one, else the only VelodyneScan one.
-const BagTopic& default_topic(const Ros2Db3& bag) {
+const BagTopic& default_topic(const BagReader& bag) {
   std::size_t clouds = 0, scans = 0;
   for (const BagTopic& t : bag.topics()) {
     clouds += t.type == kPointCloud2Type ? 1 : 0;
@@ -98,8 +99,13 @@ const BagTopic& default_topic(const Ros2Db3& bag) {
 
 std::unique_ptr<RecordingFrames> open_ros2_frames(const std::string& path,
                                                   const std::string& topic) {
-  auto bag = std::make_unique<Ros2Db3>(path);
+  std::unique_ptr<BagReader> bag = open_bag(path);
   const BagTopic chosen = topic.empty() ? default_topic(*bag) : bag->find_topic(topic, "");
+  if (chosen.serialization != "cdr") {
+    throw_input_error(
+        bag->path(), -1,
+        "topic " + chosen.name + " is serialised as '" + chosen.serialization + "', not cdr");
+  }
   if (chosen.type == kPointCloud2Type) return std::make_unique<CloudFrames>(std::move(bag), chosen);
   if (chosen.type == kScanType) {
     return std::make_unique<VelodyneSweeps>(open_ros2_velodyne_packets(path, chosen.name));

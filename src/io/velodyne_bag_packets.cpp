@@ -4,8 +4,8 @@
 #include <optional>
 
 #include "lidar_slam/common/error.h"
+#include "lidar_slam/io/bag_reader.h"
 #include "lidar_slam/io/cdr_reader.h"
-#include "lidar_slam/io/ros2_bag.h"
 #include "lidar_slam/io/velodyne_sweeps.h"
 
 namespace lidar_slam {
@@ -17,9 +17,9 @@ constexpr std::size_t kPacketCdrBytes = 8 + kVelodyneDataBytes;
 class BagPackets : public VelodynePacketStream {
  public:
   BagPackets(const std::string& path, const std::string& topic)
-      : bag_(path), topic_(bag_.find_topic(topic, kScanType)) {
+      : bag_(open_bag(path)), topic_(bag_->find_topic(topic, kScanType)) {
     if (topic_.type != kScanType) {
-      throw_input_error(bag_.path(), -1,
+      throw_input_error(bag_->path(), -1,
                         "topic " + topic_.name + " is " + topic_.type + ", not " + kScanType);
     }
     rewind();
@@ -27,7 +27,7 @@ class BagPackets : public VelodynePacketStream {
 
   bool next(VelodyneDatagram& d) override {
     while (left_ == 0) {
-      if (!bag_.next(message_)) return false;
+      if (!bag_->next(message_)) return false;
       start_message();
     }
     --left_;
@@ -44,17 +44,17 @@ class BagPackets : public VelodynePacketStream {
   }
 
   void rewind() override {
-    bag_.start(topic_);
+    bag_->start(topic_);
     left_ = 0;
     reader_.reset();
   }
 
-  const std::string& path() const override { return bag_.path(); }
+  const std::string& path() const override { return bag_->path(); }
   std::string skipped_summary() const override { return "topic " + topic_.name; }
 
  private:
   void start_message() {
-    reader_.emplace(message_.data.data(), message_.data.size(), bag_.path(),
+    reader_.emplace(message_.data.data(), message_.data.size(), bag_->path(),
                     "message " + std::to_string(message_.id));
     reader_->i32();     // header.stamp.sec
     reader_->u32();     // header.stamp.nanosec
@@ -63,7 +63,7 @@ class BagPackets : public VelodynePacketStream {
     packet_ = 0;
   }
 
-  Ros2Db3 bag_;
+  std::unique_ptr<BagReader> bag_;
   BagTopic topic_;
   BagMessage message_;
   std::optional<CdrReader> reader_;

@@ -1,6 +1,7 @@
 // The recordings end to end through the executable: info and run on the HDL-32E capture and
 // the VLP-16 bag folder, exit 2 on a file that is no recording; KITTI frames in a PointCloud2
-// bag written by tests/fixtures/write_ros2_bag.py give the poses the PCD folder gives.
+// bag written by tests/fixtures/write_ros2_bag.py (.db3) and by @mcap/core through
+// tests/fixtures/write_mcap.js (.mcap) give the poses the PCD folder gives.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -71,6 +72,42 @@ TEST(RecordingsCli, KittiPointCloud2BagRunsToTheSamePosesAsThePcdFolder) {
   for (const char* file : {"trajectory.tum", "trajectory.kitti", "times.txt"}) {
     EXPECT_EQ(testing::bytes(out / "bag" / file), testing::bytes(out / "pcd" / file)) << file;
   }
+  // The same frames in an MCAP bag folder written by @mcap/core (zstd chunks, indexed).
+  const fs::path folder = out / "mcap_bag";
+  fs::create_directories(folder);
+  const std::string mcap_write =
+      "python3 " + kSource + "/tests/fixtures/write_ros2_bag.py kitti " + drive + " 4 - > " +
+      (out / "stream.bin").string() + " && node " + kSource + "/tests/fixtures/write_mcap.js " +
+      (folder / "kitti.mcap").string() + " zstd 1048576 < " + (out / "stream.bin").string();
+  ASSERT_EQ(std::system(mcap_write.c_str()), 0) << mcap_write;
+  std::ofstream(folder / "metadata.yaml") << "rosbag2_bagfile_information:\n"
+                                             "  storage_identifier: mcap\n"
+                                             "  relative_file_paths: [kitti.mcap]\n";
+  const Outcome from_mcap = run_cli({"run", "--quiet", "--config", config, "--input",
+                                     folder.string(), "--out", (out / "mcap").string()});
+  ASSERT_EQ(from_mcap.code, 0) << from_mcap.err;
+  for (const char* file : {"trajectory.tum", "trajectory.kitti", "times.txt"}) {
+    EXPECT_EQ(testing::bytes(out / "mcap" / file), testing::bytes(out / "pcd" / file)) << file;
+  }
+  const std::string info_command = std::string(LIDAR_SLAM_BINARY) + " info " +
+                                   (folder / "kitti.mcap").string() + " > " +
+                                   (out / "info.txt").string();
+  ASSERT_EQ(std::system(info_command.c_str()), 0) << info_command;
+  const std::string info = testing::bytes(out / "info.txt");
+  EXPECT_NE(info.find("ROS 2 bag (mcap)"), std::string::npos) << info;
+  // Four scans 0.1 s apart; the OXTS records span the drive.
+  EXPECT_NE(info.find("topic /kitti/points  sensor_msgs/msg/PointCloud2  4 messages over 0.31"),
+            std::string::npos)
+      << info;
+  EXPECT_NE(info.find("topic /kitti/fix  sensor_msgs/msg/NavSatFix  "), std::string::npos) << info;
+  EXPECT_NE(info.find("  duration "), std::string::npos) << info;
+  // A damaged MCAP file: exit 2 naming the file and the byte.
+  std::string damaged = testing::bytes(folder / "kitti.mcap");
+  damaged[3] = 'Q';
+  std::ofstream(out / "damaged.mcap", std::ios::binary) << damaged;
+  const Outcome bad = run_cli({"info", (out / "damaged.mcap").string()});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("damaged.mcap (byte 0): not an MCAP file"), std::string::npos) << bad.err;
   const Outcome wrong = run_cli({"run", "--quiet", "--config", config, "--input", bag, "--topic",
                                  "/points", "--out", (out / "wrong").string()});
   EXPECT_EQ(wrong.code, 2);

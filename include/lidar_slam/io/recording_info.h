@@ -5,14 +5,15 @@
 #include <string>
 #include <vector>
 
-#include "lidar_slam/io/ros2_bag.h"
+#include "lidar_slam/io/bag_reader.h"
 
 namespace lidar_slam {
 
 struct RecordingInfo {
   std::string path;
-  std::string format;            ///< "Velodyne pcap" or "ROS 2 bag (sqlite3)"
+  std::string format;            ///< "Velodyne pcap", "ROS 2 bag (sqlite3)" or "ROS 2 bag (mcap)"
   std::vector<BagTopic> topics;  ///< bags only
+  std::string bag_note;          ///< what the bag reader passed over (a truncated end)
   std::string sensor;            ///< e.g. "HDL-32E, strongest return" (empty when none)
   std::size_t data_packets = 0;
   std::size_t frames = 0;                      ///< sweeps
