@@ -20,7 +20,8 @@ std::string at_byte(std::uint64_t at) { return "byte " + std::to_string(at); }
 
 }  // namespace
 
-McapBag::McapBag(const std::string& path) : path_(path), file_(path, std::ios::binary) {
+McapBag::McapBag(const std::string& path)
+    : path_(path), file_(path, std::ios::binary), decoder_(std::make_unique<mcap::ChunkDecoder>()) {
   if (!file_) throw_input_error(path, -1, "cannot open for reading");
   file_.seekg(0, std::ios::end);
   file_size_ = static_cast<std::uint64_t>(file_.tellg());
@@ -47,6 +48,8 @@ McapBag::McapBag(const std::string& path) : path_(path), file_(path, std::ios::b
   });
   make_topics();
 }
+
+McapBag::~McapBag() = default;
 
 void McapBag::read_bytes(std::uint64_t at, std::uint64_t n, std::vector<std::uint8_t>& out) {
   if (at > file_size_ || n > file_size_ - at) {
@@ -267,11 +270,11 @@ std::uint32_t McapBag::scan_record(std::uint8_t op, std::uint64_t at, std::uint6
     add_record(op, f, -1, at);
     return crc;
   }
-  const mcap::ChunkHead head = mcap::read_chunk_head(f);
+  const mcap::ChunkHead head = mcap::read_chunk_head(f, length);
   Fields stored(content.data() + head.records_at, head.records_size, path_,
                 content_at + head.records_at);
-  mcap::chunk_records(head, content.data() + head.records_at, head.uncompressed_size, stored,
-                      buffer_);
+  decoder_->records(head, content.data() + head.records_at, head.uncompressed_size, stored,
+                    buffer_);
   Fields records(buffer_.data(), buffer_.size(), path_, 0, static_cast<std::int64_t>(at));
   add_records(records, static_cast<std::int64_t>(at));
   return crc;
@@ -307,13 +310,25 @@ void McapBag::load_chunk(std::int64_t at, std::uint64_t limit) {
         path_, at,
         "the index names a chunk here, but the record is opcode " + std::to_string(head[0]));
   }
-  chunk_at_ = -1;  // until the new one is whole
-  read_bytes(offset + mcap::kRecordHeadBytes, length, buffer_);
-  Fields f(buffer_.data(), length, path_, offset + mcap::kRecordHeadBytes);
-  const mcap::ChunkHead h = mcap::read_chunk_head(f);
-  Fields stored(buffer_.data() + h.records_at, h.records_size, path_,
-                offset + mcap::kRecordHeadBytes + h.records_at);
-  mcap::chunk_records(h, buffer_.data() + h.records_at, limit, stored, chunk_);
+  chunk_at_ = -1;  // until the new one is loaded
+  // The head first (its compression name sets where the records start), then the records:
+  // plain ones straight into chunk_, only as far as `limit`.
+  const std::uint64_t content_at = offset + mcap::kRecordHeadBytes;
+  read_bytes(content_at, std::min<std::uint64_t>(length, 32), buffer_);
+  std::uint32_t name = 0;
+  if (buffer_.size() >= 32) std::memcpy(&name, buffer_.data() + 28, 4);
+  read_bytes(content_at, std::min<std::uint64_t>(length, 40 + std::uint64_t{name}), buffer_);
+  Fields f(buffer_.data(), buffer_.size(), path_, content_at);
+  const mcap::ChunkHead h = mcap::read_chunk_head(f, length);
+  const std::uint64_t records_at = content_at + h.records_at;
+  const Fields stored(nullptr, h.records_size, path_, records_at);
+  if (h.compression.empty()) {
+    read_bytes(records_at, std::min(limit, h.records_size), chunk_);
+    mcap::check_records(h, limit, chunk_, stored);
+  } else {
+    read_bytes(records_at, h.records_size, buffer_);
+    decoder_->records(h, buffer_.data(), limit, stored, chunk_);
+  }
   chunk_whole_ = chunk_.size() == h.uncompressed_size;
   chunk_at_ = at;
 }

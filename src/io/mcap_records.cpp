@@ -5,7 +5,6 @@
 #include <zstd.h>
 
 #include <algorithm>
-#include <memory>
 
 #include "lidar_slam/common/error.h"
 
@@ -97,7 +96,7 @@ void Fields::fail(const std::string& message) const {
   throw_input_error_at_offset(path_, static_cast<std::int64_t>(origin_ + at_), message);
 }
 
-ChunkHead read_chunk_head(Fields& f) {
+ChunkHead read_chunk_head(Fields& f, std::uint64_t content_length) {
   ChunkHead h;
   f.get<std::uint64_t>();  // message_start_time
   f.get<std::uint64_t>();  // message_end_time
@@ -109,7 +108,10 @@ ChunkHead read_chunk_head(Fields& f) {
   }
   h.records_size = f.get<std::uint64_t>();
   h.records_at = f.at();
-  f.take(h.records_size);
+  if (h.records_size > content_length - h.records_at) {
+    f.fail("the chunk's records of " + std::to_string(h.records_size) + " bytes run past it (" +
+           std::to_string(content_length - h.records_at) + " bytes left)");
+  }
   if (h.uncompressed_size > kMaxChunkBytes) {
     f.fail("chunk of " + std::to_string(h.uncompressed_size) + " uncompressed bytes");
   }
@@ -120,24 +122,39 @@ ChunkHead read_chunk_head(Fields& f) {
   return h;
 }
 
-void chunk_records(const ChunkHead& h, const std::uint8_t* stored, std::uint64_t limit,
-                   const Fields& f, std::vector<std::uint8_t>& out) {
+ChunkDecoder::ChunkDecoder() : zstd_(ZSTD_createDCtx()), lz4_(nullptr) {
+  if (LZ4F_isError(LZ4F_createDecompressionContext(&lz4_, LZ4F_VERSION))) lz4_ = nullptr;
+}
+
+ChunkDecoder::~ChunkDecoder() {
+  ZSTD_freeDCtx(zstd_);
+  if (lz4_ != nullptr) LZ4F_freeDecompressionContext(lz4_);
+}
+
+void ChunkDecoder::records(const ChunkHead& h, const std::uint8_t* stored, std::uint64_t limit,
+                           const Fields& f, std::vector<std::uint8_t>& out) {
   const std::uint64_t target = std::min(limit, h.uncompressed_size);
   if (h.compression.empty()) {
     out.assign(stored, stored + target);
   } else if (h.compression == "zstd") {
-    std::unique_ptr<ZSTD_DCtx, std::size_t (*)(ZSTD_DCtx*)> ctx(ZSTD_createDCtx(), ZSTD_freeDCtx);
-    run_decompressor(zstd_step, ctx.get(), stored, h.records_size, target, f, out);
+    if (zstd_ == nullptr) f.fail("zstd: no memory");
+    ZSTD_DCtx_reset(zstd_, ZSTD_reset_session_only);
+    run_decompressor(zstd_step, zstd_, stored, h.records_size, target, f, out);
   } else {
-    LZ4F_dctx* raw = nullptr;
-    if (LZ4F_isError(LZ4F_createDecompressionContext(&raw, LZ4F_VERSION))) f.fail("lz4: no memory");
-    std::unique_ptr<LZ4F_dctx, LZ4F_errorCode_t (*)(LZ4F_dctx*)> ctx(raw,
-                                                                     LZ4F_freeDecompressionContext);
-    run_decompressor(lz4_step, ctx.get(), stored, h.records_size, target, f, out);
+    if (lz4_ == nullptr) f.fail("lz4: no memory");
+    LZ4F_resetDecompressionContext(lz4_);
+    run_decompressor(lz4_step, lz4_, stored, h.records_size, target, f, out);
   }
+  check_records(h, limit, out, f);
+}
+
+void check_records(const ChunkHead& h, std::uint64_t limit, const std::vector<std::uint8_t>& out,
+                   const Fields& f) {
+  const std::uint64_t target = std::min(limit, h.uncompressed_size);
   if (out.size() != target) {
-    f.fail(h.compression + " records give " + std::to_string(out.size()) +
-           " bytes where the chunk says " + std::to_string(h.uncompressed_size));
+    f.fail((h.compression.empty() ? std::string("plain") : h.compression) + " records give " +
+           std::to_string(out.size()) + " bytes where the chunk says " +
+           std::to_string(h.uncompressed_size));
   }
   if (target == h.uncompressed_size && h.uncompressed_crc != 0 &&
       crc32_of(0, out.data(), out.size()) != h.uncompressed_crc) {

@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+struct ZSTD_DCtx_s;
+struct LZ4F_dctx_s;
+
 namespace lidar_slam::mcap {
 
 inline constexpr char kMagic[] = "\x89MCAP0\r\n";
@@ -74,14 +77,33 @@ struct ChunkHead {
   std::uint64_t records_size = 0;      ///< stored (compressed) bytes
 };
 
-/// Reads a Chunk record's content up to its records; an input Error on an unknown
-/// compression or sizes that cannot be.
-ChunkHead read_chunk_head(Fields& content);
+/// Reads a Chunk record's content up to its records (`f` may hold no more than that; the
+/// content is `content_length` bytes); an input Error on an unknown compression or sizes that
+/// cannot be.
+ChunkHead read_chunk_head(Fields& f, std::uint64_t content_length);
 
-/// The first `limit` bytes of the chunk's records (all of them when `limit` covers them),
-/// decompressed from `stored`; the CRC-32 is checked when all are. `f` names the bytes.
-void chunk_records(const ChunkHead& head, const std::uint8_t* stored, std::uint64_t limit,
-                   const Fields& f, std::vector<std::uint8_t>& out);
+/// The decompressors of chunks, kept from chunk to chunk (a zstd context holds a window).
+class ChunkDecoder {
+ public:
+  ChunkDecoder();
+  ~ChunkDecoder();
+  ChunkDecoder(const ChunkDecoder&) = delete;
+  ChunkDecoder& operator=(const ChunkDecoder&) = delete;
+
+  /// The first `limit` bytes of the chunk's records (all of them when `limit` covers them),
+  /// decompressed from `stored` (its records_size bytes); `f` names those bytes in errors.
+  void records(const ChunkHead& head, const std::uint8_t* stored, std::uint64_t limit,
+               const Fields& f, std::vector<std::uint8_t>& out);
+
+ private:
+  ZSTD_DCtx_s* zstd_;
+  LZ4F_dctx_s* lz4_;
+};
+
+/// Checks that `out`, the first records of a chunk, is as long as asked (`limit`, or the
+/// whole) and, when it is the whole, that its CRC-32 is the stated one.
+void check_records(const ChunkHead& head, std::uint64_t limit, const std::vector<std::uint8_t>& out,
+                   const Fields& f);
 
 /// CRC-32 (zlib's, as MCAP uses) of `size` bytes, continuing `crc`.
 std::uint32_t crc32_of(std::uint32_t crc, const std::uint8_t* data, std::uint64_t size);

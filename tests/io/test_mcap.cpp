@@ -82,7 +82,10 @@ std::string clouds(const std::string& bag, const std::vector<BagTopic>& topics) 
         Scan s;
         frames->read(i, s);
         out += " " + std::to_string(frames->stamps()[i]) + " " + std::to_string(s.points.size());
-        out.append(reinterpret_cast<const char*>(s.points.data()), s.points.size() * sizeof(Point));
+        for (const Point& p : s.points) {  // field by field: Point has padding bytes
+          for (const float v : {p.x, p.y, p.z, p.intensity, p.time}) out += testing::bytes_of(v);
+          out += testing::bytes_of(p.ring);
+        }
       }
     } catch (const Error& e) {
       out += e.message();
@@ -100,6 +103,20 @@ std::string everything(const std::string& bag, const std::vector<BagTopic>& topi
            std::to_string(f.lon_deg) + " " + std::to_string(f.alt_m) + "\n";
   }
   return out;
+}
+
+// Where two texts of everything() part, shown printably ("" when they are equal).
+std::string difference(const std::string& a, const std::string& b) {
+  if (a == b) return "";
+  std::size_t i = 0;
+  while (i < a.size() && i < b.size() && a[i] == b[i]) ++i;
+  const auto printable = [](std::string s) {
+    for (char& c : s) c = (c >= 32 && c < 127) ? c : '.';
+    return s;
+  };
+  const std::size_t from = i > 40 ? i - 40 : 0;
+  return "at character " + std::to_string(i) + ": '" + printable(a.substr(from, 120)) + "' vs '" +
+         printable(b.substr(from, 120)) + "'";
 }
 
 TEST(Mcap, EveryChunkingAndCompressionReadsAsTheDb3Bag) {
@@ -126,7 +143,7 @@ TEST(Mcap, EveryChunkingAndCompressionReadsAsTheDb3Bag) {
       EXPECT_EQ(bag.topics()[i].first_ns, reference.topics()[i].first_ns) << mcap;
       EXPECT_EQ(bag.topics()[i].last_ns, reference.topics()[i].last_ns) << mcap;
     }
-    EXPECT_EQ(everything(mcap, bag.topics()), want) << mcap;
+    EXPECT_EQ(difference(everything(mcap, bag.topics()), want), "") << mcap;
   }
 }
 
@@ -242,7 +259,7 @@ TEST(Mcap, ATruncatedFileGivesItsCompleteMessagesAndSaysSo) {
   std::size_t clouds_kept = 0;
   for (const BagTopic& t : bag.topics()) {
     if (t.type != kPointCloud2Type || t.messages == 0) continue;
-    EXPECT_EQ(clouds(cut.string(), {t}), clouds(db3, {t})) << t.name;
+    EXPECT_EQ(difference(clouds(cut.string(), {t}), clouds(db3, {t})), "") << t.name;
     ++clouds_kept;
   }
   EXPECT_GT(clouds_kept, 0U);
@@ -271,8 +288,9 @@ TEST(Mcap, DamagedFilesAreInputErrorsAtTheirByte) {
   damages.push_back({"crc", "the CRC-32 of the chunk's records does not match", crc});
   std::string size = bytes;
   size[records_length_at + 2] ^= 0x01;  // the records' stored size, 65536 bytes more
-  damages.push_back(
-      {"size", "(byte " + std::to_string(records_length_at + 8) + "): a field of", size});
+  damages.push_back({"size",
+                     "(byte " + std::to_string(records_length_at + 8) + "): the chunk's records of",
+                     size});
   std::string inner = bytes;
   inner.replace(content + 24, 4, testing::bytes_of(std::uint32_t{0}));  // no CRC to check first
   inner[records_length_at + 8 + 1 + 6] = 0x7F;  // the first inner record's length, 2^55 more

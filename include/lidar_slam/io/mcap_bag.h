@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,11 +20,15 @@ namespace lidar_slam {
 
 namespace mcap {
 class Fields;
-}
+class ChunkDecoder;
+}  // namespace mcap
 
 class McapBag : public BagReader {
  public:
   explicit McapBag(const std::string& path);
+  ~McapBag() override;
+  McapBag(const McapBag&) = delete;
+  McapBag& operator=(const McapBag&) = delete;
 
   const std::string& path() const override { return path_; }
   const std::vector<BagTopic>& topics() const override { return topics_; }
@@ -70,6 +75,7 @@ class McapBag : public BagReader {
   std::int64_t chunk_at_ = -1;  ///< the chunk whose records chunk_ holds (a prefix of them
   bool chunk_whole_ = false;    ///< unless chunk_whole_)
   std::vector<std::uint8_t> chunk_;
+  std::unique_ptr<mcap::ChunkDecoder> decoder_;
   std::vector<std::uint8_t> buffer_;
 };
 
