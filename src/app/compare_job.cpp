@@ -12,6 +12,7 @@
 #include "lidar_slam/app/stop_signal.h"
 #include "lidar_slam/common/atomic_file.h"
 #include "lidar_slam/common/error.h"
+#include "lidar_slam/eval/reference_export.h"
 #include "lidar_slam/eval/result_json.h"
 
 namespace lidar_slam {
@@ -229,12 +230,23 @@ CompareOutcome run_compare(const Config& config, const CompareRequest& request) 
   write_text_file((dir / "report.md").string(),
                   compare_report_markdown(named, out.rows, out.gate, ctx));
   staged.commit();
+  if (!request.export_reference.empty()) {
+    // Every method ran on the same frames; the first one's matches stand for all.
+    write_text_atomically(
+        request.export_reference,
+        reference_export_tum(summaries.front()->trajectory, out.runs.front().result));
+  }
 
   summary << drift_table_markdown(out.rows, true) << "\n";
   for (const MethodRun& m : out.runs) summary << summarize(m.method, m.result);
   summary << summarize_gate(out.gate) << "wrote " << request.out_dir
           << "/{table.md, table.csv, table.json, trajectories.svg, error_over_distance.svg, "
              "report.md, config.yaml}\n";
+  if (!request.export_reference.empty()) {
+    summary << "wrote the reference as associated with " << out.runs.front().method << " ("
+            << out.runs.front().result.frames.size() << " poses, TUM) to "
+            << request.export_reference << "\n";
+  }
   out.summary = summary.str();
   return out;
 }

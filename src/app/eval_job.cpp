@@ -9,6 +9,7 @@
 #include "lidar_slam/common/atomic_file.h"
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/eval/drift_table.h"
+#include "lidar_slam/eval/reference_export.h"
 #include "lidar_slam/eval/result_json.h"
 #include "lidar_slam/io/gps_log.h"
 #include "lidar_slam/io/kitti_calib.h"
@@ -245,6 +246,9 @@ EvalOutcome run_eval(const Config& config, const EvalRequest& request) {
     settings.association.clock_offset_s = out.clock->offset_s;
   }
   out.result = evaluate(trajectory, reference, settings);
+  if (!request.export_reference.empty()) {
+    write_text_atomically(request.export_reference, reference_export_tum(trajectory, out.result));
+  }
 
   std::optional<Baseline> baseline;
   if (!request.baseline.empty()) baseline = load_baseline(request.baseline);
@@ -258,6 +262,10 @@ EvalOutcome run_eval(const Config& config, const EvalRequest& request) {
             << out.clock->evaluations << " evaluations)\n";
   }
   summary << summarize(request.method, out.result) << summarize_gate(out.gate);
+  if (!request.export_reference.empty()) {
+    summary << "wrote the reference as associated (" << out.result.frames.size()
+            << " poses, TUM) to " << request.export_reference << "\n";
+  }
   out.json = result_json_text({request.method, &out.result}, out.gate);
 
   if (!request.out_dir.empty()) {

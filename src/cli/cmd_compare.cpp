@@ -12,6 +12,7 @@
 #include "lidar_slam/app/compare_backends.h"
 #include "lidar_slam/app/compare_job.h"
 #include "lidar_slam/common/error.h"
+#include "lidar_slam/common/frame_range.h"
 #include "lidar_slam/config/config.h"
 #include "lidar_slam/config/eval_options.h"
 
@@ -36,27 +37,6 @@ std::vector<std::string> split_methods(const std::string& text) {
     if (!item.empty()) out.push_back(item);
   }
   return out;
-}
-
-/// "A:B" (B exclusive), "A:" or ":B".
-void parse_frames(const std::string& text, CompareRequest& r) {
-  const auto colon = text.find(':');
-  if (colon == std::string::npos) throw_usage_error("--frames must be A:B, A: or :B");
-  try {
-    const std::string a = text.substr(0, colon), b = text.substr(colon + 1);
-    std::size_t used = 0;
-    if (!a.empty()) {
-      r.first_frame = std::stoul(a, &used);
-      if (used != a.size()) throw std::invalid_argument(a);
-    }
-    if (!b.empty()) {
-      r.end_frame = std::stoul(b, &used);
-      if (used != b.size()) throw std::invalid_argument(b);
-    }
-  } catch (const std::logic_error&) {
-    throw_usage_error("--frames '" + text + "': A and B must be frame numbers");
-  }
-  if (r.end_frame <= r.first_frame) throw_usage_error("--frames A:B needs A < B");
 }
 
 }  // namespace
@@ -88,7 +68,7 @@ Action add_compare_command(CLI::App& app) {
   sub->add_option("--backends", a->backends,
                   "comma-separated back-end presets: lego_loam,lidar_slam (OUT/<backend>/<method>/ "
                   "when several)");
-  sub->add_option("--frames", a->frames, "A:B, frames A to B-1 of the sequence");
+  sub->add_option("--frames", a->frames, "frames A:B (A to B-1), A:, :B or N (= 0:N)");
   sub->add_option("--stride", r.stride, "use every N-th frame (10 Hz at 5: 2 Hz)")
       ->check(CLI::PositiveNumber);
   a->scoring.add_to(*sub);
@@ -110,12 +90,17 @@ Action add_compare_command(CLI::App& app) {
       throw_usage_error("compare needs a reference: --gps LOG or --gt-poses FILE");
     }
     req.methods = split_methods(a->methods);
-    if (!a->frames.empty()) parse_frames(a->frames, req);
+    if (!a->frames.empty()) {
+      const FrameRange range = parse_frame_range(a->frames);
+      req.first_frame = range.first;
+      req.end_frame = range.end;
+    }
     const std::string config_file = config_path(a->config, req.input);
     Config config = load_config_arg(config_file);
     apply_eval_overrides(config, a->scoring.given());
     if (*a->max_drift) req.max_drift_pct = a->max_drift_pct;
     req.config_file = config_file;
+    req.export_reference = a->scoring.export_reference;
     req.command_line = recorded_command();
     if (!a->backends.empty()) {
       const BackendCompareOutcome outcome =

@@ -75,6 +75,7 @@ Action add_eval_command(CLI::App& app) {
     apply_eval_overrides(config, o);
     if (*a->max_drift) req.max_drift_pct = a->max_drift_pct;
     req.config_file = a->config;
+    req.export_reference = a->scoring.export_reference;
     req.command_line = recorded_command();
     const EvalOutcome outcome = run_eval(config, req);
     std::cout << (a->json ? outcome.json : outcome.summary);

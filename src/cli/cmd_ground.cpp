@@ -8,6 +8,7 @@
 #include "lidar_slam/app/ground_job.h"
 #include "lidar_slam/app/progress.h"
 #include "lidar_slam/common/error.h"
+#include "lidar_slam/common/frame_range.h"
 #include "lidar_slam/config/config.h"
 
 namespace lidar_slam::cli {
@@ -23,27 +24,6 @@ struct GroundArgs {
   bool json = false;  ///< print table.json on stdout instead of the table
   GroundRequest request;
 };
-
-/// "A:B" (B exclusive, either side may be empty) into the request.
-void parse_frames(const std::string& text, GroundRequest& request) {
-  const auto colon = text.find(':');
-  if (colon == std::string::npos) throw_usage_error("--frames wants A:B, got '" + text + "'");
-  try {
-    const std::string a = text.substr(0, colon);
-    const std::string b = text.substr(colon + 1);
-    std::size_t used = 0;
-    if (!a.empty()) {
-      request.first_frame = std::stoul(a, &used);
-      if (used != a.size()) throw std::invalid_argument(a);
-    }
-    if (!b.empty()) {
-      request.end_frame = std::stoul(b, &used);
-      if (used != b.size()) throw std::invalid_argument(b);
-    }
-  } catch (const std::logic_error&) {
-    throw_usage_error("--frames wants A:B with frame numbers, got '" + text + "'");
-  }
-}
 
 }  // namespace
 
@@ -67,7 +47,7 @@ Action add_ground_command(CLI::App& app) {
   sub->add_option("--methods", a->methods, "comma-separated: lego,refined,gpf");
   a->frame_option =
       sub->add_option("--frame", a->frame, "frame drawn as PLY and PNG (default: first scored)");
-  sub->add_option("--frames", a->frames, "frames A:B to score (B exclusive)");
+  sub->add_option("--frames", a->frames, "frames to score: A:B (A to B-1), A:, :B or N (= 0:N)");
   sub->add_option("--out", a->request.out_dir, "results folder")->required();
   sub->add_flag("--force", a->request.force, "replace an earlier ground job's results folder");
   sub->add_flag("--quiet", a->quiet, "no progress bar");
@@ -75,7 +55,11 @@ Action add_ground_command(CLI::App& app) {
   return [a] {
     GroundRequest& request = a->request;
     request.methods = parse_ground_methods(a->methods);
-    if (!a->frames.empty()) parse_frames(a->frames, request);
+    if (!a->frames.empty()) {
+      const FrameRange range = parse_frame_range(a->frames);
+      request.first_frame = range.first;
+      request.end_frame = range.end;
+    }
     if (a->frame_option->count() > 0) request.view_frame = a->frame;
     const Config config = load_config_arg(config_path(a->config, request.input));
     std::unique_ptr<ProgressBar> bar;

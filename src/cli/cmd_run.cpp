@@ -10,6 +10,7 @@
 #include "json_output.h"
 #include "lidar_slam/app/run_job.h"
 #include "lidar_slam/common/error.h"
+#include "lidar_slam/common/frame_range.h"
 
 namespace lidar_slam::cli {
 namespace {
@@ -21,31 +22,6 @@ struct RunArgs {
   bool json = false;    ///< print run.json on stdout instead of the summary line
   RunRequest request;
 };
-
-/// "A:B" (B exclusive), "A:" or ":B".
-void parse_frames(const std::string& text, RunRequest& request) {
-  const auto colon = text.find(':');
-  if (colon == std::string::npos) throw_usage_error("--frames wants A:B, got '" + text + "'");
-  auto number = [&](const std::string& s, std::size_t fallback) -> std::size_t {
-    if (s.empty()) return fallback;
-    std::size_t used = 0;
-    unsigned long long v = 0;
-    try {
-      v = std::stoull(s, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != s.size() || s[0] == '-') {
-      throw_usage_error("--frames wants A:B with frame numbers, got '" + text + "'");
-    }
-    return static_cast<std::size_t>(v);
-  };
-  request.first_frame = number(text.substr(0, colon), 0);
-  request.end_frame = number(text.substr(colon + 1), request.end_frame);
-  if (request.end_frame <= request.first_frame) {
-    throw_usage_error("--frames A:B needs A < B, got '" + text + "'");
-  }
-}
 
 }  // namespace
 
@@ -61,7 +37,7 @@ Action add_run_command(CLI::App& app) {
   sub->add_option("--ground", args->request.ground_method, "ground method: lego | refined | gpf")
       ->check(CLI::IsMember({"lego", "refined", "gpf"}));
   sub->add_option("--out", args->request.out_dir, "results folder (created)")->default_val("run");
-  sub->add_option("--frames", args->frames, "frame range A:B (B exclusive)");
+  sub->add_option("--frames", args->frames, "frames A:B (A to B-1), A:, :B or N (= 0:N)");
   sub->add_option("--times", args->request.times_file, "explicit frame times file");
   sub->add_option("--topic", args->request.topic,
                   "bag topic of the frames (default: the bag's only PointCloud2 topic)");
@@ -75,7 +51,11 @@ Action add_run_command(CLI::App& app) {
   sub->add_flag("--json", args->json, "print run.json on stdout instead of the summary line");
   return [args, &app] {
     RunRequest request = args->request;
-    if (!args->frames.empty()) parse_frames(args->frames, request);
+    if (!args->frames.empty()) {
+      const FrameRange range = parse_frame_range(args->frames);
+      request.first_frame = range.first;
+      request.end_frame = range.end;
+    }
     request.command_line = recorded_command();
     (void)app;
     const Config config = load_config_arg(config_path(args->config, request.input));

@@ -22,6 +22,9 @@ void EvalOptionArgs::add_to(CLI::App& sub) {
   max_gap_option = sub.add_option(
       "--max-gap", max_gap,
       "reject frames between fixes farther apart (s; default: the config's eval.max_gap_s)");
+  sub.add_option("--export-reference", export_reference,
+                 "write the reference as scored (one pose per matched frame, at its frame time, "
+                 "body-placed, local ENU) to this TUM file, for evo");
 }
 
 EvalOverrides EvalOptionArgs::given() const {

@@ -18,6 +18,7 @@ struct EvalOptionArgs {
   std::string attitude;                                ///< "roll,pitch[,yaw]" in deg
   double clock_offset = EvalOptions{}.clock_offset_s;  ///< s added to trajectory times
   double max_gap = EvalOptions{}.max_gap_s;            ///< s between fixes a frame may fall in
+  std::string export_reference;                        ///< TUM file to write; empty: none
   // The options as added, to tell a given value from a default.
   CLI::Option* reference_option = nullptr;
   CLI::Option* align_option = nullptr;
@@ -26,7 +27,8 @@ struct EvalOptionArgs {
   CLI::Option* clock_offset_option = nullptr;
   CLI::Option* max_gap_option = nullptr;
 
-  /// --reference, --align, --first-metres, --start-attitude, --clock-offset, --max-gap.
+  /// --reference, --align, --first-metres, --start-attitude, --clock-offset, --max-gap,
+  /// --export-reference.
   void add_to(CLI::App& sub);
   /// The options given on the command line, as overrides of the config's eval section.
   EvalOverrides given() const;

@@ -71,15 +71,24 @@ AteMetrics absolute_trajectory_error(const std::vector<AlignedFrame>& frames) {
   return m;
 }
 
+std::vector<std::pair<std::size_t, std::size_t>> rpe_pairs(const std::vector<AlignedFrame>& frames,
+                                                           double delta_m) {
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const std::size_t j = frame_after(frames, i, delta_m);
+    if (j >= frames.size() || j == i) break;  // later starts only get shorter
+    pairs.emplace_back(i, j);
+  }
+  return pairs;
+}
+
 RpeMetrics relative_pose_error(const std::vector<AlignedFrame>& frames, double delta_m,
                                bool with_orientation) {
   RpeMetrics m;
   m.delta_m = delta_m;
   m.has_rotation = with_orientation;
   double sum = 0.0, sum_sq = 0.0, rot_sq = 0.0;
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    const std::size_t j = frame_after(frames, i, delta_m);
-    if (j >= frames.size() || j == i) break;  // later starts only get shorter
+  for (const auto& [i, j] : rpe_pairs(frames, delta_m)) {
     double e = 0.0;
     if (with_orientation) {
       const Eigen::Isometry3d de = frames[i].estimate.inverse() * frames[j].estimate;

@@ -142,7 +142,7 @@ Trajectory read_tum(const std::string& path) {
   return trajectory;
 }
 
-void write_tum(const std::string& path, const Trajectory& trajectory) {
+std::string tum_text(const Trajectory& trajectory) {
   std::string text = "# timestamp tx ty tz qx qy qz qw\n";
   for (const StampedPose& p : trajectory) {
     const Eigen::Vector3d t = p.pose.translation();
@@ -153,7 +153,11 @@ void write_tum(const std::string& path, const Trajectory& trajectory) {
     }
     text += '\n';
   }
-  csv_text::write_text_file(path, text);
+  return text;
+}
+
+void write_tum(const std::string& path, const Trajectory& trajectory) {
+  csv_text::write_text_file(path, tum_text(trajectory));
 }
 
 Trajectory read_kitti_poses(const std::string& path, const std::string& times_path, double period) {

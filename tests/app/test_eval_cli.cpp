@@ -44,6 +44,22 @@ nlohmann::json read_json(const fs::path& path) {
   return nlohmann::json::parse(in);
 }
 
+/// The figures a re-evaluation on an exported reference must reproduce: a drift, the ATE,
+/// the RPE with its pairs and the KITTI segments, to 1e-6 m (the TUM file keeps positions
+/// exactly and quaternions to 9 digits: 1e-8 m over a 10 m pair).
+void expect_same_figures(const nlohmann::json& a, const nlohmann::json& b) {
+  for (const char* key : {"distance_m", "final_drift_m", "horizontal_drift_m", "vertical_drift_m",
+                          "ate_rmse_m", "ate_mean_m", "ate_max_m"}) {
+    EXPECT_NEAR(a[key].get<double>(), b[key].get<double>(), 1e-6) << key;
+  }
+  EXPECT_EQ(a["reference"]["frames_matched"], b["reference"]["frames_matched"]);
+  EXPECT_EQ(a["rpe"]["pairs"], b["rpe"]["pairs"]);
+  EXPECT_NEAR(a["rpe"]["rmse_m"].get<double>(), b["rpe"]["rmse_m"].get<double>(), 1e-6);
+  EXPECT_EQ(a["kitti_segments"]["segments"], b["kitti_segments"]["segments"]);
+  EXPECT_NEAR(a["kitti_segments"]["translation_pct"].get<double>(),
+              b["kitti_segments"]["translation_pct"].get<double>(), 1e-6);
+}
+
 /// 100 m straight east at 10 Hz; the estimate has a 1 % scale error.
 class EvalCli : public ::testing::Test {
  protected:
@@ -132,6 +148,25 @@ TEST_F(EvalCli, AlignNoneKeepsTheStartOffset) {
   EXPECT_EQ(j["alignment"]["mode"], "none");
   EXPECT_NEAR(j["final_drift_m"].get<double>(), std::hypot(1.0, 3.0), 1e-6);
   EXPECT_NEAR(read_json(origin / "result.json")["final_drift_m"].get<double>(), 1.0, 1e-6);
+}
+
+// --export-reference writes the reference at the trajectory's own frame times (the clock offset
+// undone), so evo pairs it 1:1 with est.tum, and eval on it with no offset gives the figures.
+TEST_F(EvalCli, ExportedReferenceIsOnTheTrajectoryClockAndScoresTheSame) {
+  const fs::path ref = dir_ / "ref.tum";
+  const CliRun a =
+      run(base_ + "--export-reference " + ref.string() + " --out " + (dir_ / "a").string());
+  ASSERT_EQ(a.code, 0) << a.out;
+  EXPECT_NE(a.out.find("201 poses, TUM) to " + ref.string()), std::string::npos) << a.out;
+  const Trajectory exported = read_tum(ref.string());
+  const Trajectory est = read_tum((dir_ / "est.tum").string());
+  ASSERT_EQ(exported.size(), est.size());
+  for (std::size_t i = 0; i < est.size(); ++i) EXPECT_EQ(exported[i].stamp, est[i].stamp);
+  EXPECT_NEAR(exported.back().pose.translation().x(), 100.0, 1e-12);  // gt.tum's, not est's
+  const CliRun b = run("eval --trajectory " + (dir_ / "est.tum").string() + " --gt-poses " +
+                       ref.string() + " --out " + (dir_ / "b").string());
+  ASSERT_EQ(b.code, 0) << b.out;
+  expect_same_figures(read_json(dir_ / "a" / "result.json"), read_json(dir_ / "b" / "result.json"));
 }
 
 TEST_F(EvalCli, NoMatchingTimestampsExplainsBothRanges) {
@@ -258,6 +293,27 @@ TEST_F(EvalCliRealDrive, GpsReferenceIs69Point4AndInsAbout71Point3Metres) {
   EXPECT_EQ(ji["reference"]["kind"], "oxts-ins");
   // The GPS-built trajectory against the INS reference: the two disagree by ~2.3 m.
   EXPECT_NEAR(ji["final_drift_m"].get<double>(), 2.3, 0.3);
+}
+
+// The KITTI INS reference as eval uses it (integrated velocities, IMU-to-LiDAR calib, 10 Hz
+// OXTS interpolated at the frames) written out and read back as ground-truth poses: the same
+// figures, so evo can recompute them from ref.tum and the trajectory.
+TEST_F(EvalCliRealDrive, ExportedInsReferenceScoresTheSameAsTheOxtsLog) {
+  const std::string base = "eval --config " + std::string(LIDAR_SLAM_SOURCE_DIR) +
+                           "/configs/hdl64e_kitti.yaml --trajectory " +
+                           (dir_ / "oxts_lidar.tum").string();
+  const fs::path ref = dir_ / "ref.tum";
+  const CliRun ins = run(base + " --gps " + drive_ + "/oxts --reference ins --export-reference " +
+                         ref.string() + " --out " + (dir_ / "ins").string());
+  ASSERT_EQ(ins.code, 0) << ins.out;
+  const CliRun again =
+      run(base + " --gt-poses " + ref.string() + " --out " + (dir_ / "re").string());
+  ASSERT_EQ(again.code, 0) << again.out;
+  const auto a = read_json(dir_ / "ins" / "result.json");
+  const auto b = read_json(dir_ / "re" / "result.json");
+  EXPECT_NEAR(a["final_drift_m"].get<double>(), 2.3, 0.3);  // not the trivial zero
+  expect_same_figures(a, b);
+  EXPECT_EQ(b["alignment"]["mode"], a["alignment"]["mode"]);
 }
 
 TEST_F(EvalCliRealDrive, InsReportSaysTheAttitudeCameFromTheReferenceAndTheErrorFromVelAccuracy) {

@@ -53,7 +53,7 @@ TEST(RunCli, SameInputTwiceGivesByteIdenticalTrajectories) {
   const fs::path a = scratch("a");
   const fs::path b = scratch("b");
   ASSERT_EQ(run("--frames 0:25 --out " + a.string()), 0);
-  ASSERT_EQ(run("--frames 0:25 --out " + b.string()), 0);
+  ASSERT_EQ(run("--frames 25 --out " + b.string()), 0);  // the count N is 0:N
   EXPECT_EQ(lines(a / "trajectory.kitti"), 25U);
   EXPECT_EQ(slurp(a / "trajectory.kitti"), slurp(b / "trajectory.kitti"));
   EXPECT_EQ(slurp(a / "trajectory.tum"), slurp(b / "trajectory.tum"));

@@ -95,6 +95,49 @@ TEST(Metrics, CumulativeDistance) {
   EXPECT_DOUBLE_EQ(d[2], 7.0);
 }
 
+/// Frames along x at the reference positions `xs` (m), the estimate `scale` times as far.
+std::vector<AlignedFrame> line_frames(const std::vector<double>& xs, double scale) {
+  std::vector<AlignedFrame> frames;
+  for (const double x : xs) {
+    AlignedFrame f;
+    f.frame = frames.size();
+    f.reference.translation().x() = x;
+    f.estimate.translation().x() = scale * x;
+    f.distance_m = x;  // a straight path from 0
+    frames.push_back(f);
+  }
+  return frames;
+}
+
+using Pairs = std::vector<std::pair<std::size_t, std::size_t>>;
+
+// The pair rule of docs/EVALUATION.md on uneven spacing: each frame to the first frame at
+// least 10 m farther along the reference; frame 4 (12 m) has none, so it and later start none.
+TEST(RpePairs, EachFrameToTheFirstFrameAtLeastDeltaFartherAlongTheReference) {
+  const auto frames = line_frames({0, 4, 8, 9, 12, 20, 21}, 1.0);
+  EXPECT_EQ(rpe_pairs(frames, 10.0), (Pairs{{0, 4}, {1, 5}, {2, 5}, {3, 5}}));
+  EXPECT_EQ(rpe_pairs(frames, 21.0), (Pairs{{0, 6}}));
+  EXPECT_TRUE(rpe_pairs(frames, 21.5).empty());
+}
+
+// 30 frames 1 m apart, the estimate 1 % long: pairs (i, i+10) for i = 0..19, each 0.1 m off.
+// evo_rpe --delta 10 --delta_unit m on the same files forms other pairs (its rule, worked by
+// hand from evo/core/filters.py, measures the path on the estimate, 1.01 m a frame):
+// --all_pairs takes the j nearest 10 m within +-1 m, so also (20, 29) at 9.09 m: 21 pairs;
+// without it, back-to-back segments from the first frame 10 m on: (10, 20) alone.
+TEST(RpePairs, TwentyPairsOnThirtyFramesWhereEvoAllPairsFormsTwentyOne) {
+  std::vector<double> xs;
+  for (int i = 0; i < 30; ++i) xs.push_back(i);
+  const auto frames = line_frames(xs, 1.01);
+  Pairs expected;
+  for (std::size_t i = 0; i < 20; ++i) expected.emplace_back(i, i + 10);
+  EXPECT_EQ(rpe_pairs(frames, 10.0), expected);
+  const RpeMetrics rpe = relative_pose_error(frames, 10.0, true);
+  EXPECT_EQ(rpe.pairs, 20u);
+  EXPECT_NEAR(rpe.rmse_m, 0.1, 1e-12);
+  EXPECT_NEAR(rpe.max_m, 0.1, 1e-12);
+}
+
 TEST(KittiSegments, ShortPathsGetScaledLengthsAndSayWhy) {
   const Trajectory ref = straight_drive(141);  // 70 m
   const EvalResult r = evaluate(scaled(ref, 1.02), pose_reference(ref, "gt.tum"), {});

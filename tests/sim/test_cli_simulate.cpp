@@ -68,7 +68,7 @@ TEST_F(CliSimulate, DemoWritesTheSequenceLayout) {
   // Running again is refused without --force (exit 2, naming the folder), and replaces the
   // previous output with it.
   const std::string again_args =
-      "--scenario " + test::scenario_path("demo") + " --out " + out + " --frames 3";
+      "--scenario " + test::scenario_path("demo") + " --out " + out + " --frames 0:3";  // = 3
   const CommandResult refused = run_simulate(again_args);
   EXPECT_EQ(refused.exit_code, 2) << refused.output;
   EXPECT_NE(refused.output.find(out + " is not empty"), std::string::npos) << refused.output;
@@ -76,6 +76,26 @@ TEST_F(CliSimulate, DemoWritesTheSequenceLayout) {
   const CommandResult again = run_simulate(again_args + " --force");
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_FALSE(fs::exists(fs::path(out) / "frames" / "000004.bin"));
+}
+
+// --frames is run's range here too; a range that does not start at 0, and the old "0" for
+// "the scenario's length", are refused with the spelling to use, before anything is written.
+TEST_F(CliSimulate, FramesIsTheRangeRunTakesAndOtherStartsAreRefused) {
+  const std::string out = test::fresh_dir("cli_frames");
+  const std::string base = "--scenario " + test::scenario_path("demo") + " --out " + out;
+  const CommandResult late = run_simulate(base + " --frames 2:5");
+  EXPECT_EQ(late.exit_code, 2) << late.output;
+  EXPECT_NE(late.output.find("renders from the scenario's start; give 0:B or B"), std::string::npos)
+      << late.output;
+  const CommandResult zero = run_simulate(base + " --frames 0");
+  EXPECT_EQ(zero.exit_code, 2) << zero.output;
+  EXPECT_NE(zero.output.find("leave --frames out for the whole scenario"), std::string::npos)
+      << zero.output;
+  const CommandResult bad = run_simulate(base + " --frames x");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("A:B (frames A to B-1), A:, :B or N (= 0:N)"), std::string::npos)
+      << bad.output;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST_F(CliSimulate, BadScenarioIsExitCode2WithFileAndLine) {

@@ -33,6 +33,8 @@ struct CompareRequest {
   std::size_t jobs = 1;
   std::string config_file;
   std::string command_line;
+  /// TUM file for the reference as associated with the first method's frames; empty: none.
+  std::string export_reference;
 };
 
 struct MethodRun {

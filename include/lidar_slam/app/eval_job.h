@@ -53,8 +53,9 @@ struct EvalRequest {
   std::optional<double> max_drift_pct;
   bool estimate_clock_offset = false;
   ClockOffsetSearch clock_search;
-  std::string config_file;   ///< for the report
-  std::string command_line;  ///< for the report
+  std::string config_file;       ///< for the report
+  std::string command_line;      ///< for the report
+  std::string export_reference;  ///< TUM file for the reference as associated; empty: none
 };
 
 struct EvalOutcome {

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace lidar_slam {
@@ -42,8 +43,14 @@ struct RpeMetrics {
 
 DriftMetrics final_drift(const std::vector<AlignedFrame>& frames);
 AteMetrics absolute_trajectory_error(const std::vector<AlignedFrame>& frames);
-/// From each frame to the first frame at least delta_m farther along the reference path.
-/// With orientation: relative poses compared in the body frame (translation of
+/// The frame pairs (i, j) the RPE compares: every matched frame i starts one, ending at the
+/// first frame j at least delta_m farther along the reference's path (j - i frames, never
+/// shorter than delta_m); frames too near the end to have one start none. evo_rpe differs:
+/// it measures the path on the estimate, and with --all_pairs takes the j nearest delta_m
+/// within +-10 % (shorter pairs too), without it only back-to-back segments (docs/EVALUATION.md).
+std::vector<std::pair<std::size_t, std::size_t>> rpe_pairs(const std::vector<AlignedFrame>& frames,
+                                                           double delta_m);
+/// Over rpe_pairs. With orientation: relative poses compared in the body frame (translation of
 /// inv(inv(E_i) E_j) (inv(R_i) R_j)); without: world-frame displacements after alignment.
 RpeMetrics relative_pose_error(const std::vector<AlignedFrame>& frames, double delta_m,
                                bool with_orientation);
