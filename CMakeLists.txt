@@ -96,6 +96,16 @@ add_executable(lidar_slam ${cli_sources})
 target_compile_options(lidar_slam PRIVATE ${LIDAR_SLAM_WARNINGS})
 target_compile_definitions(lidar_slam PRIVATE LIDAR_SLAM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(lidar_slam PRIVATE ls_app CLI11::CLI11)
+# The bash completion script is the binary's own account of its options, so it is written by
+# the binary after every link and cannot fall behind them.
+add_custom_command(TARGET lidar_slam POST_BUILD
+                   COMMAND sh -c "\"$1\" completion > \"$2\"" sh $<TARGET_FILE:lidar_slam>
+                           ${CMAKE_BINARY_DIR}/lidar_slam.bash
+                   VERBATIM)
+include(GNUInstallDirs)
+install(TARGETS lidar_slam RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${CMAKE_BINARY_DIR}/lidar_slam.bash
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME lidar_slam)
 
 if(LIDAR_SLAM_TESTS)
   enable_testing()

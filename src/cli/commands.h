@@ -18,5 +18,6 @@ Action add_info_command(CLI::App& app);
 Action add_study_command(CLI::App& app);
 Action add_study_plan_command(CLI::App& app);
 Action add_study_aggregate_command(CLI::App& app);
+Action add_completion_command(CLI::App& app);
 
 }  // namespace lidar_slam::cli

@@ -38,6 +38,8 @@ const std::map<std::string, std::string>& examples() {
       {"study", "  lidar_slam study --manifest data_samples/study.yaml --out study_out --jobs 2\n"},
       {"study-plan",
        "  lidar_slam study-plan --manifest data_samples/study.yaml --out study_plan\n"},
+      {"completion",
+       "  lidar_slam completion > ~/.local/share/bash-completion/completions/lidar_slam\n"},
       {"study-aggregate",
        "  lidar_slam study-aggregate --manifest data_samples/study.yaml --cells study_out "
        "--out study_table\n"},

@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   add(cli::add_study_command);
   add(cli::add_study_plan_command);
   add(cli::add_study_aggregate_command);
+  add(cli::add_completion_command);
   cli::set_subcommand_examples(app);
 
   cli::record_command(argc, argv);
