@@ -200,6 +200,7 @@ CompareOutcome run_compare(const Config& config, const CompareRequest& request) 
   write_text_file((dir / "trajectories.svg").string(), trajectories_svg(named, title));
   write_text_file((dir / "error_over_distance.svg").string(),
                   error_over_distance_svg(named, title));
+  write_text_file((dir / "axis_error.svg").string(), axis_error_svg(named, title));
 
   ReportContext ctx;
   ctx.title = title;
@@ -219,7 +220,8 @@ CompareOutcome run_compare(const Config& config, const CompareRequest& request) 
                {"table.csv", "the same, CSV"},
                {"table.json", "the same, JSON"},
                {"trajectories.svg", "top view: reference and every method, start and end marked"},
-               {"error_over_distance.svg", "position error of every method over distance"}};
+               {"error_over_distance.svg", "position error of every method over distance"},
+               {"axis_error.svg", "x, y and z error of every method over distance"}};
   for (const auto& m : request.methods) {
     ctx.files.emplace_back(m + "/result.json", "metrics of " + m + " (per-frame errors in " + m +
                                                    "/errors.csv, the run's files beside them)");

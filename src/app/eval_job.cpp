@@ -231,6 +231,8 @@ void write_result_files(const std::string& dir, const NamedResult& result, const
   write_text_file((d / "trajectories.svg").string(), trajectories_svg({result}, title));
   write_text_file((d / "error_over_distance.svg").string(),
                   error_over_distance_svg({result}, title));
+  write_text_file((d / "error_along_path.svg").string(), error_along_path_svg(result, title));
+  write_text_file((d / "axis_error.svg").string(), axis_error_svg({result}, title));
 }
 
 EvalOutcome run_eval(const Config& config, const EvalRequest& request) {
@@ -291,12 +293,15 @@ EvalOutcome run_eval(const Config& config, const EvalRequest& request) {
     ctx.files = {{"result.json", "all metrics, alignment, reference and frame counts"},
                  {"errors.csv", "position error of every matched frame over distance"},
                  {"trajectories.svg", "top view of the reference and the trajectory"},
-                 {"error_over_distance.svg", "position error over distance"}};
+                 {"error_over_distance.svg", "position error over distance"},
+                 {"error_along_path.svg", "top view, the trajectory coloured by its error"},
+                 {"axis_error.svg", "x, y and z error over distance"}};
     write_text_file((fs::path(dir) / "report.md").string(),
                     eval_report_markdown(named, out.gate, ctx));
     staged.commit();
     summary << "wrote " << request.out_dir << "/{result.json, errors.csv, report.md, "
-            << "trajectories.svg, error_over_distance.svg, config.yaml}\n";
+            << "trajectories.svg, error_along_path.svg, error_over_distance.svg, axis_error.svg, "
+               "config.yaml}\n";
   }
   out.summary = summary.str();
   return out;

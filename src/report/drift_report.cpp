@@ -89,36 +89,60 @@ void context_section(std::ostringstream& out, const ReportContext& c) {
 
 }  // namespace
 
-std::string trajectories_svg(const std::vector<NamedResult>& results, const std::string& title) {
-  std::vector<PlotSeries> series;
-  if (!results.empty() && results.front().result) {
-    PlotSeries ref{
-        "reference (" + results.front().result->reference_kind + ")", {}, "#000000", true, true};
-    for (const auto& f : results.front().result->frames) {
-      ref.points.emplace_back(f.reference.translation().x(), f.reference.translation().y());
-    }
-    series.push_back(ref);
+namespace {
+
+/// Method i's line: its palette colour, and a width and dash of its own, widest and solid
+/// first, so where methods overlap (KITTI: within centimetres) each still shows round the
+/// ones drawn over it.
+PlotSeries method_series(const std::string& name, std::size_t i, bool mark_ends) {
+  static const char* const kDashes[] = {"", "9,4", "2,3", "12,3,3,3"};
+  static const double kWidths[] = {5.0, 3.0, 1.6, 1.2};
+  PlotSeries s{name, {}, palette_colour(i), false, mark_ends};
+  s.dash = kDashes[i % 4];
+  s.width = kWidths[std::min<std::size_t>(i, 3)];
+  return s;
+}
+
+PlotSeries reference_series(const EvalResult& r) {
+  PlotSeries ref{"reference (" + r.reference_kind + ")", {}, "#000000", true, true};
+  ref.width = 1.5;
+  for (const auto& f : r.frames) {
+    ref.points.emplace_back(f.reference.translation().x(), f.reference.translation().y());
   }
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    PlotSeries s{results[i].method, {}, palette_colour(i), false, true};
-    for (const auto& f : results[i].result->frames) {
-      s.points.emplace_back(f.estimate.translation().x(), f.estimate.translation().y());
-    }
-    series.push_back(s);
-  }
+  return ref;
+}
+
+PlotOptions top_view(const std::string& title) {
   PlotOptions o;
   o.title = title;
   o.x_label = "x / east (m)";
   o.y_label = "y / north (m)";
   o.equal_aspect = true;
-  return render_svg_plot(series, o);
+  return o;
+}
+
+}  // namespace
+
+std::string trajectories_svg(const std::vector<NamedResult>& results, const std::string& title) {
+  std::vector<PlotSeries> series;
+  if (!results.empty() && results.front().result) {
+    series.push_back(reference_series(*results.front().result));
+  }
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    PlotSeries s = method_series(results[i].method, i, true);
+    for (const auto& f : results[i].result->frames) {
+      s.points.emplace_back(f.estimate.translation().x(), f.estimate.translation().y());
+    }
+    series.push_back(s);
+  }
+  return render_svg_plot(series, top_view(title));
 }
 
 std::string error_over_distance_svg(const std::vector<NamedResult>& results,
                                     const std::string& title) {
   std::vector<PlotSeries> series;
   for (std::size_t i = 0; i < results.size(); ++i) {
-    PlotSeries s{results[i].method, {}, palette_colour(i), false, false};
+    PlotSeries s = method_series(results[i].method, i, false);
     for (const auto& f : results[i].result->frames) {
       s.points.emplace_back(f.distance_m,
                             (f.estimate.translation() - f.reference.translation()).norm());
@@ -130,6 +154,44 @@ std::string error_over_distance_svg(const std::vector<NamedResult>& results,
   o.x_label = "distance along the reference (m)";
   o.y_label = "position error (m)";
   return render_svg_plot(series, o);
+}
+
+std::string error_along_path_svg(const NamedResult& result, const std::string& title) {
+  const EvalResult& r = *result.result;
+  PlotSeries ref = reference_series(r);
+  ref.colour = "#888888";
+  PlotSeries s{result.method, {}, "#444444", false, true};
+  s.width = 4.0;
+  for (const auto& f : r.frames) {
+    s.points.emplace_back(f.estimate.translation().x(), f.estimate.translation().y());
+    s.values.push_back((f.estimate.translation() - f.reference.translation()).norm());
+  }
+  PlotOptions o = top_view(title + ": trajectory coloured by its error");
+  o.value_label = "3-D position error (m)";
+  return render_svg_plot({ref, s}, o);
+}
+
+std::string axis_error_svg(const std::vector<NamedResult>& results, const std::string& title) {
+  static const char* const kAxes[] = {"x / east", "y / north", "z / up"};
+  std::vector<std::string> panels;
+  for (int axis = 0; axis < 3; ++axis) {
+    std::vector<PlotSeries> series;
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      PlotSeries s = method_series(results[i].method + " " + kAxes[axis], i, false);
+      for (const auto& f : results[i].result->frames) {
+        const Eigen::Vector3d e = f.estimate.translation() - f.reference.translation();
+        s.points.emplace_back(f.distance_m, e[axis]);
+      }
+      series.push_back(s);
+    }
+    PlotOptions o;
+    o.title = title + ": " + kAxes[axis] + " error (estimate - reference)";
+    o.x_label = "distance along the reference (m)";
+    o.y_label = std::string(kAxes[axis]) + " error (m)";
+    o.height = 330;
+    panels.push_back(render_svg_plot(series, o));
+  }
+  return stack_svg_plots(panels, 900, 330);
 }
 
 namespace {
@@ -156,7 +218,8 @@ std::string eval_report_markdown(const NamedResult& result, const GateResult& ga
   reference_section(out, r);
   metrics_section(out, r);
   gate_section(out, gate);
-  out << "![trajectories](trajectories.svg)\n\n![error over distance](error_over_distance.svg)\n\n";
+  out << "![trajectories](trajectories.svg)\n\n![error along the path](error_along_path.svg)\n\n"
+         "![error over distance](error_over_distance.svg)\n\n![error per axis](axis_error.svg)\n\n";
   context_section(out, context);
   return out.str();
 }
@@ -172,9 +235,11 @@ std::string compare_report_markdown(const std::vector<NamedResult>& results,
          "byte-identical between runs.\n\n"
       << "![trajectories](trajectories.svg)\n\n![error over distance](error_over_distance.svg)\n\n";
   run_notes_section(out, results);
+  out << "![error per axis](axis_error.svg)\n\n";
   gate_section(out, gate);
   for (const auto& nr : results) {
-    out << "## " << nr.method << "\n\n";
+    out << "## " << nr.method << "\n\n![error along the path of " << nr.method << "](" << nr.method
+        << "/error_along_path.svg)\n\n";
     reference_section(out, *nr.result);
     metrics_section(out, *nr.result);
   }

@@ -10,6 +10,9 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+
+#include "lidar_slam/io/trajectory_io.h"
 
 namespace lidar_slam {
 namespace {
@@ -76,14 +79,24 @@ std::string CompareCli::sim_log_;
 TEST_F(CompareCli, WritesTheTablePlotsAndReportDeterministically) {
   const char* const kStable[] = {
       "report.md",       "trajectories.svg", "error_over_distance.svg", "lego/result.json",
-      "lego/errors.csv", "gpf/result.json",  "gpf/trajectory.tum",      "config.yaml"};
+      "lego/errors.csv", "gpf/result.json",  "gpf/trajectory.tum",      "config.yaml",
+      "axis_error.svg",  "lego/error_along_path.svg"};
+  const fs::path ref = dir_ / "ref.tum";
+  const std::string command = args("a") + " --force --export-reference " + ref.string();
   // --force both times: the same command line (it is part of report.md), twice.
-  const CliRun a = run(args("a") + " --force", dir_ / "a.log");
+  const CliRun a = run(command, dir_ / "a.log");
   ASSERT_EQ(a.code, 0) << a.out;
   std::map<std::string, std::string> first;
   for (const char* f : kStable) first[f] = slurp(dir_ / "a" / f);
-  const CliRun b = run(args("a") + " --force", dir_ / "b.log");
+  const std::string exported = slurp(ref);
+  const CliRun b = run(command, dir_ / "b.log");
   ASSERT_EQ(b.code, 0) << b.out;
+  EXPECT_EQ(slurp(ref), exported);
+  // The reference as lego's frames matched it, at lego's own frame times.
+  const Trajectory ref_poses = read_tum(ref.string());
+  const Trajectory lego = read_tum((dir_ / "a" / "lego" / "trajectory.tum").string());
+  ASSERT_EQ(ref_poses.size(), lego.size());
+  for (std::size_t i = 0; i < lego.size(); ++i) EXPECT_EQ(ref_poses[i].stamp, lego[i].stamp);
 
   const std::string csv = slurp(dir_ / "a" / "table.csv");
   EXPECT_EQ(

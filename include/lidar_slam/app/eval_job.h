@@ -69,6 +69,7 @@ struct EvalOutcome {
 EvalOutcome run_eval(const Config& config, const EvalRequest& request);
 
 /// result.json (with the gate and any extra fields), errors.csv, trajectories.svg,
+/// error_along_path.svg, axis_error.svg,
 /// error_over_distance.svg into `dir` (created when missing).
 /// result.json's text: the metrics, the method's name and the gate when it ran.
 std::string result_json_text(const NamedResult& result, const GateResult& gate);

@@ -28,6 +28,13 @@ std::string trajectories_svg(const std::vector<NamedResult>& results, const std:
 std::string error_over_distance_svg(const std::vector<NamedResult>& results,
                                     const std::string& title);
 
+/// Top view of one trajectory, each segment coloured by the 3-D position error at its end
+/// (evo's colour-mapped view), over the reference in grey, with a colour bar.
+std::string error_along_path_svg(const NamedResult& result, const std::string& title);
+/// Three stacked panels: the x, y and z error (estimate - reference, signed) of every method
+/// over the reference path length.
+std::string axis_error_svg(const std::vector<NamedResult>& results, const std::string& title);
+
 /// What the report says about how it was made.
 struct ReportContext {
   std::string title;
