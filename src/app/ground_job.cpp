@@ -126,7 +126,8 @@ GroundSummary run_ground_job(const Config& configured, const GroundRequest& requ
         const std::vector<CellClass> classes = classify_cells(image, ground, labels);
         const std::string ply = "ground_" + score.method + ".ply";
         const std::string png = "range_image_" + score.method + ".png";
-        write_file(out_dir / ply, ground_ply(image, classes));
+        write_file(out_dir / ply,
+                   ground_ply(image, classes, {static_cast<std::uint32_t>(i), score.method}));
         // Tall enough rows that a 16-beam image is still readable.
         write_file(out_dir / png, range_image_png(image, classes, std::max(2, 256 / image.rows)));
         summary.files.push_back(ply);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstring>
 #include <sstream>
 
 #include "lidar_slam/common/error.h"
@@ -42,24 +43,51 @@ Rgb cell_colour(CellClass c) {
   return {0, 0, 0};
 }
 
-std::string ground_ply(const RangeImage& image, const std::vector<CellClass>& classes) {
-  std::size_t count = 0;
-  for (CellClass c : classes) count += c != CellClass::kNoReturn;
+namespace {
+
+/// Little-endian bytes of a float, uint32 or int32 (the PLY header says binary_little_endian).
+template <typename T>
+void put_le(std::string& out, T value) {
+  static_assert(sizeof(T) == 4, "4-byte fields only");
+  std::uint32_t bits = 0;
+  std::memcpy(&bits, &value, 4);
+  for (int k = 0; k < 4; ++k) out.push_back(static_cast<char>((bits >> (8 * k)) & 0xFFU));
+}
+
+std::string ply_header(std::size_t count, const PlySource& source) {
   std::ostringstream out;
-  out << "ply\nformat ascii 1.0\ncomment lidar_slam ground labels, vehicle frame\n"
+  out << "ply\nformat binary_little_endian 1.0\n"
+      << "comment lidar_slam ground labels, vehicle frame, frame " << source.frame << ", method "
+      << source.method << "\n"
+      << "comment label: 1 ground (yellow), 2 non-ground (blue), 3 false ground (red), "
+         "4 missed ground (green)\n"
+      << "comment point: index of the point in the frame's scan\n"
       << "element vertex " << count << "\n"
       << "property float x\nproperty float y\nproperty float z\n"
-      << "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
-  char line[96];
+      << "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+      << "property uchar label\nproperty uint frame\nproperty int point\nend_header\n";
+  return out.str();
+}
+
+}  // namespace
+
+std::string ground_ply(const RangeImage& image, const std::vector<CellClass>& classes,
+                       const PlySource& source) {
+  std::size_t count = 0;
+  for (CellClass c : classes) count += c != CellClass::kNoReturn;
+  std::string out = ply_header(count, source);
   for (std::size_t cell = 0; cell < classes.size(); ++cell) {
     if (classes[cell] == CellClass::kNoReturn) continue;
     const Eigen::Vector3f& p = image.point[cell];
     const Rgb c = cell_colour(classes[cell]);
-    std::snprintf(line, sizeof(line), "%.3f %.3f %.3f %u %u %u\n", p.x(), p.y(), p.z(), c.r, c.g,
-                  c.b);
-    out << line;
+    for (const float v : {p.x(), p.y(), p.z()}) put_le(out, v);
+    for (const std::uint8_t b : {c.r, c.g, c.b, static_cast<std::uint8_t>(classes[cell])}) {
+      out.push_back(static_cast<char>(b));
+    }
+    put_le(out, source.frame);
+    put_le(out, image.source_index[cell]);
   }
-  return out.str();
+  return out;
 }
 
 std::string range_image_png(const RangeImage& image, const std::vector<CellClass>& classes,

@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/io/ply_io.h>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 
 #include "lidar_slam/io/labels.h"
 #include "lidar_slam/report/ground_views.h"
@@ -106,12 +110,38 @@ TEST(GroundViews, ClassesColoursPlyAndRangeImage) {
       classify_cells(image, g, {label_id::kRoad, label_id::kSidewalk, label_id::kBuilding});
   EXPECT_EQ(scored, (std::vector<CellClass>{CellClass::kGround, CellClass::kMissedGround,
                                             CellClass::kNoReturn, CellClass::kFalseGround}));
-  const std::string ply = ground_ply(image, scored);
+  const std::string ply = ground_ply(image, scored, {7, "refined"});
+  EXPECT_NE(ply.find("format binary_little_endian 1.0\n"), std::string::npos);
+  EXPECT_NE(ply.find("comment lidar_slam ground labels, vehicle frame, frame 7, method refined\n"),
+            std::string::npos);
   EXPECT_NE(ply.find("element vertex 3\n"), std::string::npos);
-  EXPECT_NE(ply.find("end_header\n5.000 0.000 -1.000 235 190 20\n6.000 0.000 -1.000 40 200 60\n"
-                     "7.000 0.000 2.000 225 30 30\n"),
-            std::string::npos)
-      << ply;
+  // Decoded by hand: 24 bytes a point, little-endian.
+  const std::size_t body = ply.find("end_header\n") + 11;
+  ASSERT_EQ(ply.size() - body, 3u * 24u);
+  const auto f32 = [&](std::size_t at) {
+    std::uint32_t bits = 0;
+    for (int k = 3; k >= 0; --k) bits = (bits << 8) | static_cast<std::uint8_t>(ply[at + k]);
+    float v = 0;
+    std::memcpy(&v, &bits, 4);
+    return v;
+  };
+  const auto u32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (int k = 3; k >= 0; --k) v = (v << 8) | static_cast<std::uint8_t>(ply[at + k]);
+    return v;
+  };
+  const float xs[] = {5, 6, 7}, zs[] = {-1, -1, 2};
+  const std::uint8_t labels[] = {1, 4, 3};  // ground, missed ground, false ground
+  for (std::size_t k = 0; k < 3; ++k) {
+    const std::size_t at = body + 24 * k;
+    EXPECT_EQ(f32(at), xs[k]);
+    EXPECT_EQ(f32(at + 8), zs[k]);
+    const Rgb c = cell_colour(static_cast<CellClass>(labels[k]));
+    EXPECT_EQ(static_cast<std::uint8_t>(ply[at + 12]), c.r);
+    EXPECT_EQ(static_cast<std::uint8_t>(ply[at + 15]), labels[k]);
+    EXPECT_EQ(u32(at + 16), 7u);  // frame
+    EXPECT_EQ(u32(at + 20), k);   // the point's index in the scan
+  }
   int w = 0, h = 0;
   const auto raw = decode_stored_png(range_image_png(image, scored, 3), w, h);
   EXPECT_EQ(w, 2);
@@ -123,6 +153,65 @@ TEST(GroundViews, ClassesColoursPlyAndRangeImage) {
   const std::size_t bottom = 5 * 7;
   EXPECT_EQ(raw[bottom + 1], 235);
   EXPECT_EQ(raw[bottom + 5], 200);
+}
+
+/// Field `name` of point `k` of a PCL cloud as a double, whatever its stored type.
+double field_value(const pcl::PCLPointCloud2& cloud, const std::string& name, std::size_t k) {
+  for (const auto& f : cloud.fields) {
+    if (f.name != name) continue;
+    const std::uint8_t* at = cloud.data.data() + k * cloud.point_step + f.offset;
+    switch (f.datatype) {
+      case pcl::PCLPointField::UINT8:
+        return *at;
+      case pcl::PCLPointField::INT32: {
+        std::int32_t v = 0;
+        std::memcpy(&v, at, 4);
+        return v;
+      }
+      case pcl::PCLPointField::UINT32: {
+        std::uint32_t v = 0;
+        std::memcpy(&v, at, 4);
+        return v;
+      }
+      case pcl::PCLPointField::FLOAT32: {
+        float v = 0;
+        std::memcpy(&v, at, 4);
+        return v;
+      }
+      default:
+        ADD_FAILURE() << name << " has datatype " << int(f.datatype);
+        return NAN;
+    }
+  }
+  ADD_FAILURE() << "no field " << name;
+  return NAN;
+}
+
+// PCL's own PLY reader (what PCL and Open3D users load it with) gets the points, their
+// labels, frame and point indices back.
+TEST(GroundViews, PclReadsTheBinaryPlyWithLabelAndSourceIndices) {
+  const RangeImage image = two_by_two();
+  GroundLabels g;
+  g.rows = 2;
+  g.cols = 2;
+  g.cells = {GroundLabel::kGround, GroundLabel::kNonGround, GroundLabel::kNoReturn,
+             GroundLabel::kGround};
+  const auto classes =
+      classify_cells(image, g, {label_id::kRoad, label_id::kSidewalk, label_id::kBuilding});
+  const std::filesystem::path file =
+      std::filesystem::path(::testing::TempDir()) / "ground_views_pcl.ply";
+  std::ofstream(file, std::ios::binary) << ground_ply(image, classes, {12, "gpf"});
+  pcl::PCLPointCloud2 cloud;
+  ASSERT_EQ(pcl::io::loadPLYFile(file.string(), cloud), 0);
+  ASSERT_EQ(cloud.width * cloud.height, 3u);
+  const double xs[] = {5, 6, 7}, labels[] = {1, 4, 3};
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(field_value(cloud, "x", k), xs[k]);
+    EXPECT_EQ(field_value(cloud, "label", k), labels[k]);
+    EXPECT_EQ(field_value(cloud, "frame", k), 12.0);
+    EXPECT_EQ(field_value(cloud, "point", k), static_cast<double>(k));
+  }
+  std::filesystem::remove(file);
 }
 
 }  // namespace

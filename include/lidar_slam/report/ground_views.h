@@ -29,8 +29,18 @@ struct Rgb {
 /// Yellow ground, blue non-ground, red false ground, green missed ground, black no return.
 Rgb cell_colour(CellClass c);
 
-/// ASCII PLY (x y z red green blue) of the cells with a return, vehicle frame.
-std::string ground_ply(const RangeImage& image, const std::vector<CellClass>& classes);
+/// Where a labelled cloud came from, for its header and its per-point fields.
+struct PlySource {
+  std::uint32_t frame = 0;  ///< index of the frame in the input sequence
+  std::string method;       ///< ground extractor that labelled it
+};
+
+/// Binary little-endian PLY of the cells with a return, vehicle frame: float x y z, uchar red
+/// green blue (cell_colour), uchar label (CellClass: 1 ground, 2 non-ground, 3 false ground,
+/// 4 missed ground), uint frame and int point (the index of the point in that frame's scan),
+/// after header comments naming the frame, the method and the label values: 24 bytes a point.
+std::string ground_ply(const RangeImage& image, const std::vector<CellClass>& classes,
+                       const PlySource& source);
 
 /// RGB PNG of the range image, row 0 at the bottom, each row `row_scale` pixels tall.
 std::string range_image_png(const RangeImage& image, const std::vector<CellClass>& classes,
