@@ -78,8 +78,8 @@ std::string CompareCli::sim_log_;
 
 TEST_F(CompareCli, WritesTheTablePlotsAndReportDeterministically) {
   const char* const kStable[] = {
-      "report.md",       "trajectories.svg", "error_over_distance.svg", "lego/result.json",
-      "lego/errors.csv", "gpf/result.json",  "gpf/trajectory.tum",      "config.yaml",
+      "report.md",       "trajectories.svg",         "error_over_distance.svg", "lego/result.json",
+      "lego/errors.csv", "gpf/result.json",          "gpf/trajectory.tum",      "config.yaml",
       "axis_error.svg",  "lego/error_along_path.svg"};
   const fs::path ref = dir_ / "ref.tum";
   const std::string command = args("a") + " --force --export-reference " + ref.string();
@@ -168,6 +168,29 @@ TEST_F(CompareCli, JsonPrintsTheTableOnStdoutForCompareAndGround) {
                 " --out " + (dir_ / "ground").string());
   EXPECT_EQ(ground, slurp(dir_ / "ground" / "table.json"));
   EXPECT_FALSE(nlohmann::json::parse(ground).empty());
+}
+
+// A position-only reference (the demo's RTK NMEA log) is exported as the antenna's positions,
+// in local ENU, with identity rotations that a header line says carry nothing.
+TEST_F(CompareCli, ExportedPositionOnlyReferenceSaysItsRotationsCarryNothing) {
+  const fs::path demo = dir_ / "demo";
+  const fs::path ref = dir_ / "nmea_ref.tum";
+  const CliRun r =
+      run("eval --config " + (demo / "config.yaml").string() + " --trajectory " +
+              (demo / "poses.tum").string() + " --gps " + (demo / "gps.nmea").string() +
+              " --export-reference " + ref.string() + " --json",
+          dir_ / "nmea.log");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string text = slurp(ref);
+  EXPECT_NE(text.find("# lidar_slam reference as associated: nmea from "), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("the rotations are the identity and carry nothing"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("# frame: local ENU"), std::string::npos) << text;
+  const Trajectory exported = read_tum(ref.string());
+  const auto result = nlohmann::json::parse(r.out.substr(r.out.find('{')));
+  ASSERT_EQ(exported.size(), result["reference"]["frames_matched"].get<std::size_t>());
+  for (const auto& p : exported) EXPECT_TRUE(p.pose.linear().isIdentity(1e-9));
 }
 
 TEST_F(CompareCli, UnknownMethodIsAUsageError) {
