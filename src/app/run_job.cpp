@@ -273,6 +273,7 @@ RunSummary run_slam(const Config& base_config, const RunRequest& request) {
   RunState state;
   state.sensor = resolve_sensor(config.sensor, source, first, end);
   report_sensor(state.sensor, std::cerr);
+  if (!source.note().empty()) std::cerr << "warning: " << source.note() << "\n";
   config.sensor = state.sensor.sensor;
   validate_config(config, request.input);
   const FrontEnd front_end(config);

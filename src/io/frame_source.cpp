@@ -211,6 +211,7 @@ FrameSource FrameSource::open_every_frame(const std::string& input,
       for (std::size_t i = 0; i < r->size(); ++i) source.paths_.push_back(r->frame_name(i));
       source.stamps_ = r->stamps();
       source.time_source_ = r->time_source();
+      source.note_ = r->note();
       source.frames_dir_ = input;
       source.recording_ = std::move(r);
       return source;

@@ -30,6 +30,8 @@ class CloudFrames : public RecordingFrames {
     return bag_->path() + " (" + topic_.name + " message " + std::to_string(ids_[i]) + ")";
   }
 
+  std::string note() const override { return bag_->note(); }
+
   void read(std::size_t i, Scan& scan) const override {
     std::lock_guard<std::mutex> lock(mutex_);
     bag_->read_message(ids_[i], message_);

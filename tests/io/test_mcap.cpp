@@ -255,6 +255,12 @@ TEST(Mcap, ATruncatedFileGivesItsCompleteMessagesAndSaysSo) {
   EXPECT_GT(kept, 0U);
   EXPECT_LT(kept, all);
   EXPECT_TRUE(contains(bag.note(), std::to_string(kept) + " complete messages")) << bag.note();
+  // FrameSource hands the note on (run prints it as a warning and keeps it in run.json).
+  FrameSourceOptions plain;
+  plain.topic = "/plain";
+  const FrameSource frames = FrameSource::open(cut.string(), plain);
+  EXPECT_EQ(frames.note(), bag.note());
+  EXPECT_TRUE(contains(frames.time_source(), bag.note())) << frames.time_source();
   // What remains reads as the same messages of the whole file (one cloud a topic).
   std::size_t clouds_kept = 0;
   for (const BagTopic& t : bag.topics()) {

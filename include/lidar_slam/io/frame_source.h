@@ -45,6 +45,8 @@ class FrameSource {
   const std::vector<double>& stamps() const { return stamps_; }
   /// Human-readable description of where the times came from.
   const std::string& time_source() const { return time_source_; }
+  /// What the recording's reader passed over (a truncated bag); empty when nothing was.
+  const std::string& note() const { return note_; }
   /// DIR/labels (per-frame .label files named like the frames) when it exists; always empty
   /// for KITTI raw drives.
   const std::string& labels_dir() const { return labels_dir_; }
@@ -67,6 +69,7 @@ class FrameSource {
   std::vector<std::string> paths_;
   std::vector<double> stamps_;
   std::string time_source_;
+  std::string note_;
   std::string labels_dir_;
   std::string calib_dir_;
   std::string frames_dir_;

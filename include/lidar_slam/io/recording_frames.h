@@ -22,6 +22,9 @@ class RecordingFrames {
   virtual std::string frame_name(std::size_t i) const = 0;
   /// Reads frame i (points, ring and per-point time); an input Error on bad data.
   virtual void read(std::size_t i, Scan& scan) const = 0;
+  /// What the reader passed over that the user must hear of (a truncated bag's lost end);
+  /// empty when nothing was.
+  virtual std::string note() const { return {}; }
 };
 
 /// Options for the recording readers.
