@@ -35,6 +35,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# oneTBB (libtbb-dev): the task arena compare's methods and each run's frame pipeline share.
+find_package(TBB REQUIRED)
 
 # PCL is found by hand: Debian's PCLConfig.cmake drags in VTK's config, which needs MPI's
 # CMake targets, and none of that is used here (we need PCD I/O, k-d trees, voxel grids).
@@ -89,7 +91,7 @@ lidar_slam_layer(backend ls_frontend Ceres::ceres lidar_slam_pcl)
 lidar_slam_layer(eval ls_io nlohmann_json::nlohmann_json)
 lidar_slam_layer(report ls_eval ls_frontend nlohmann_json::nlohmann_json)
 lidar_slam_layer(sim ls_io)
-lidar_slam_layer(app ls_backend ls_eval ls_report ls_sim Threads::Threads)
+lidar_slam_layer(app ls_backend ls_eval ls_report ls_sim Threads::Threads TBB::tbb)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/src/cli/*.cpp")
 add_executable(lidar_slam ${cli_sources})

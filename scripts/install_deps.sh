@@ -15,6 +15,7 @@ packages=(
   libsqlite3-dev                     # ROS 2 .db3 bags
   libzstd-dev liblz4-dev zlib1g-dev  # MCAP bags: chunk compression, CRC-32
   nodejs                             # tests/fixtures/write_mcap.js (@mcap/core), the MCAP writer
+  libtbb-dev                         # oneTBB: compare's methods and a run's frames on --jobs threads
   python3                            # tests/fixtures/write_ros2_bag.py, the independent bag writer
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -1,15 +1,19 @@
 #include "lidar_slam/app/compare_job.h"
 
-#include <atomic>
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/partitioner.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
-#include <thread>
 
 #include "lidar_slam/app/stop_signal.h"
+#include "lidar_slam/app/task_arena.h"
 #include "lidar_slam/common/atomic_file.h"
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/eval/reference_export.h"
@@ -76,14 +80,17 @@ RunRequest method_run(const CompareRequest& request, const fs::path& dir,
   run.stride = request.stride;
   run.force = request.force;
   run.quiet = request.quiet || request.jobs > 1;  // one progress bar per terminal line
+  run.jobs = 0;  // compare's arena: --jobs caps the methods and their frame pipelines together
   run.command_line = request.command_line;
   return run;
 }
 
-/// The methods' runs on request.jobs threads (the pipeline keeps its scratch state
-/// thread_local and touches no other shared state); results by method, so the evaluation and
-/// every file after it are the bytes of a sequential compare. A run a stop signal prevented
-/// from starting stays empty; the first error, in method order, is rethrown.
+/// The methods' runs as tasks of the caller's task arena, whose threads each run's frame
+/// pipeline uses too (app/task_arena.h): with more threads than methods left, a run's
+/// frames take the spare ones. The pipeline keeps its scratch state per run or thread_local
+/// and touches no other shared state; results by method, so the evaluation and every file
+/// after it are the bytes of a sequential compare. A run a stop signal prevented from
+/// starting stays empty; the first error, in method order, is rethrown.
 std::vector<std::optional<RunSummary>> run_methods_in_parallel(const Config& config,
                                                                const CompareRequest& request,
                                                                const fs::path& dir,
@@ -91,19 +98,19 @@ std::vector<std::optional<RunSummary>> run_methods_in_parallel(const Config& con
   const std::size_t n = request.methods.size();
   std::vector<std::optional<RunSummary>> out(n);
   std::vector<std::exception_ptr> errors(n);
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i = next++; i < n && !stop.requested(); i = next++) {
-      try {
-        out[i] = run_slam(config, method_run(request, dir, request.methods[i]));
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> threads;
-  for (std::size_t t = 0; t < std::min(request.jobs, n); ++t) threads.emplace_back(worker);
-  for (auto& t : threads) t.join();
+  // One task a method (simple_partitioner, grain 1), so an idle thread can take any of them.
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, n, 1),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        for (std::size_t i = range.begin(); i < range.end() && !stop.requested(); ++i) {
+          try {
+            out[i] = run_slam(config, method_run(request, dir, request.methods[i]));
+          } catch (...) {
+            errors[i] = std::current_exception();
+          }
+        }
+      },
+      tbb::simple_partitioner());
   for (const auto& e : errors) {
     if (e) std::rethrow_exception(e);
   }
@@ -147,13 +154,17 @@ CompareOutcome run_compare(const Config& config, const CompareRequest& request) 
   const fs::path dir(staged.dir());
   write_compare_json(dir, request, out, false);
   std::ostringstream summary;
+  const std::size_t threads = std::max<std::size_t>(request.jobs, 1);
   std::vector<std::optional<RunSummary>> summaries =
-      request.jobs > 1 ? run_methods_in_parallel(config, request, dir, stop)
-                       : std::vector<std::optional<RunSummary>>(request.methods.size());
+      request.jobs > 1
+          ? in_task_arena(threads,
+                          [&] { return run_methods_in_parallel(config, request, dir, stop); })
+          : std::vector<std::optional<RunSummary>>(request.methods.size());
   for (std::size_t i = 0; i < request.methods.size(); ++i) {
     const std::string& method = request.methods[i];
     if (request.jobs <= 1 && !stop.requested()) {
-      summaries[i] = run_slam(config, method_run(request, dir, method));
+      summaries[i] =
+          in_task_arena(1, [&] { return run_slam(config, method_run(request, dir, method)); });
     }
     if (!summaries[i] || !summaries[i]->complete || stop.requested()) {
       out.interrupted_method = method;

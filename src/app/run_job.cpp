@@ -9,8 +9,10 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "lidar_slam/app/frame_pipeline.h"
 #include "lidar_slam/app/progress.h"
 #include "lidar_slam/app/stop_signal.h"
+#include "lidar_slam/app/task_arena.h"
 #include "lidar_slam/backend/pipeline.h"
 #include "lidar_slam/backend/track_health.h"
 #include "lidar_slam/common/atomic_file.h"
@@ -40,10 +42,6 @@ struct StageStats {
     return {{"mean", count == 0 ? 0.0 : sum / static_cast<double>(count)}, {"max", max}};
   }
 };
-
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 double peak_rss_mb() {
   rusage usage{};
@@ -100,6 +98,25 @@ struct RunState {
   std::vector<double> moving_share;
   TrackHealth health;
 };
+
+/// The back end's estimate of one frame and the stage times of its front end, in the state.
+void add_frame(const FrameWork& w, double stamp, const FrameEstimate& e, RunState& state) {
+  const FrontEndResult& fe = *w.result;
+  state.stages["read"].add(w.read_ms);
+  state.stages["projection"].add(fe.timings.projection_ms);
+  state.stages["ground"].add(fe.timings.ground_ms);
+  state.stages["segmentation"].add(fe.timings.segmentation_ms);
+  state.stages["features"].add(fe.timings.features_ms);
+  state.stages["odometry"].add(e.odometry_ms);
+  state.stages["mapping"].add(e.mapping_ms);
+  state.features.add(fe.features);
+  state.degenerate += e.degenerate ? 1 : 0;
+  state.skipped += e.skipped ? 1 : 0;
+  state.mapped += e.mapped ? 1 : 0;
+  state.moving_share.push_back(e.moving_share);
+  state.health.add(w.index, stamp, e);
+  state.trajectory.push_back({stamp, e.pose});
+}
 
 /// The run's health: status, the degraded frames by cause, where the track was lost.
 nlohmann::json health_json(const TrackHealth& h) {
@@ -245,6 +262,37 @@ void write_outputs(const fs::path& dir, const Config& config, const RunRequest& 
              run_json(request, source, state, pipeline, summary, first, end).dump(2) + "\n");
 }
 
+/// A finished (or stopped) run's figures, `seconds` of wall time over frames [first, end).
+void summarize(const RunState& state, bool moving_filter, std::size_t first, std::size_t end,
+               double seconds, RunSummary& summary) {
+  summary.frames = state.trajectory.size();
+  summary.seconds = seconds;
+  summary.hz = seconds > 0 ? static_cast<double>(summary.frames) / seconds : 0.0;
+  summary.path_length_m = path_length(state.trajectory);
+  summary.degenerate_frames = state.degenerate;
+  summary.skipped_frames = state.skipped;
+  summary.complete = summary.frames == end - first;
+  summary.status = state.health.status();
+  summary.degradation = state.health.causes_text();
+  summary.moving_note = moving_note(state.moving_share, moving_filter, first);
+}
+
+/// The request's sequence, with at least one frame and one in --frames.
+FrameSource open_source(const Config& config, const RunRequest& request) {
+  FrameSourceOptions options;
+  options.times_file = request.times_file;
+  options.scan_period = config.sensor.scan_period;
+  options.stride = request.stride;
+  options.topic = request.topic;
+  FrameSource source = FrameSource::open(request.input, options);
+  if (source.size() == 0) throw Error(ErrorKind::kInput, "no frames in " + request.input);
+  if (request.first_frame >= std::min(request.end_frame, source.size())) {
+    throw_usage_error("--frames selects no frame (the sequence has " +
+                      std::to_string(source.size()) + ")");
+  }
+  return source;
+}
+
 }  // namespace
 
 RunSummary run_slam(const Config& base_config, const RunRequest& request) {
@@ -252,19 +300,9 @@ RunSummary run_slam(const Config& base_config, const RunRequest& request) {
   if (!request.ground_method.empty()) config.ground.method = request.ground_method;
   validate_config(config, "--ground");
 
-  FrameSourceOptions source_options;
-  source_options.times_file = request.times_file;
-  source_options.scan_period = config.sensor.scan_period;
-  source_options.stride = request.stride;
-  source_options.topic = request.topic;
-  const FrameSource source = FrameSource::open(request.input, source_options);
+  const FrameSource source = open_source(config, request);
   const std::size_t first = request.first_frame;
   const std::size_t end = std::min(request.end_frame, source.size());
-  if (source.size() == 0) throw Error(ErrorKind::kInput, "no frames in " + request.input);
-  if (first >= end) {
-    throw_usage_error("--frames selects no frame (the sequence has " +
-                      std::to_string(source.size()) + ")");
-  }
   // Written beside --out and swapped in when finished: an earlier result stays whole until
   // then, and a stopped or failed run over it leaves it as it was.
   StagedFolder staged(request.out_dir, request.force, "run.json", UnfinishedFolder::kKeepIfNew);
@@ -286,30 +324,15 @@ RunSummary run_slam(const Config& base_config, const RunRequest& request) {
   StopOnSignal stop;
   ProgressBar progress(request.quiet ? nullptr : &std::cerr, end - first, config.ground.method);
   const auto run_start = Clock::now();
-  FrontEndResult fe;  // reused: its buffers are sized by the first scan, not reallocated
-  Scan scan;          // reused the same way
   try {
-    for (std::size_t i = first; i < end && !stop.requested(); ++i) {
-      auto t = Clock::now();
-      source.read(i, scan);
-      state.stages["read"].add(ms_since(t));
-      front_end.process(scan, fe);
-      state.stages["projection"].add(fe.timings.projection_ms);
-      state.stages["ground"].add(fe.timings.ground_ms);
-      state.stages["segmentation"].add(fe.timings.segmentation_ms);
-      state.stages["features"].add(fe.timings.features_ms);
-      const FrameEstimate e = pipeline.process(fe.features);
-      state.stages["odometry"].add(e.odometry_ms);
-      state.stages["mapping"].add(e.mapping_ms);
-      state.features.add(fe.features);
-      state.degenerate += e.degenerate ? 1 : 0;
-      state.skipped += e.skipped ? 1 : 0;
-      state.mapped += e.mapped ? 1 : 0;
-      state.moving_share.push_back(e.moving_share);
-      state.health.add(i, source.stamps()[i], e);
-      state.trajectory.push_back({source.stamps()[i], e.pose});
-      progress.update(state.trajectory.size());
-    }
+    in_task_arena(request.jobs, [&] {
+      for_each_frame(
+          source, first, end, front_end, [&] { return stop.requested(); },
+          [&](const FrameWork& w) {
+            add_frame(w, source.stamps()[w.index], pipeline.process(w.result->features), state);
+            progress.update(state.trajectory.size());
+          });
+    });
   } catch (const Error&) {
     // Keep what was done (marked incomplete) before reporting the bad frame.
     summary.frames = state.trajectory.size();
@@ -320,16 +343,8 @@ RunSummary run_slam(const Config& base_config, const RunRequest& request) {
   }
   progress.finish(state.trajectory.size());
 
-  summary.frames = state.trajectory.size();
-  summary.seconds = std::chrono::duration<double>(Clock::now() - run_start).count();
-  summary.hz = summary.seconds > 0 ? static_cast<double>(summary.frames) / summary.seconds : 0.0;
-  summary.path_length_m = path_length(state.trajectory);
-  summary.degenerate_frames = state.degenerate;
-  summary.skipped_frames = state.skipped;
-  summary.complete = summary.frames == end - first;
-  summary.status = state.health.status();
-  summary.degradation = state.health.causes_text();
-  summary.moving_note = moving_note(state.moving_share, config.moving.enabled, first);
+  summarize(state, config.moving.enabled, first, end,
+            std::chrono::duration<double>(Clock::now() - run_start).count(), summary);
   const std::string warning = health_warning(state.health);
   if (!warning.empty()) std::cerr << warning << "\n";
   write_outputs(dir, config, request, source, state, pipeline, summary, first, end);

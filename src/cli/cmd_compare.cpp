@@ -80,8 +80,10 @@ Action add_compare_command(CLI::App& app) {
   sub->add_option("--sequence", r.sequence, "baseline section (default: the input's folder name)");
   sub->add_flag("--force", r.force, "replace an earlier compare's results folder");
   sub->add_flag("--quiet", r.quiet, "no progress bars");
-  sub->add_option("--jobs", r.jobs, "methods run at once (threads; same results as 1)")
-      ->check(CLI::PositiveNumber);
+  sub->add_option("--jobs", r.jobs,
+                  "threads for the methods and, once fewer are left, their frames (same results)")
+      ->check(CLI::PositiveNumber)
+      ->default_val(1);
   sub->add_flag("--strict", a->strict, "exit 4 when a run is degraded or lost (run.json status)");
   sub->add_flag("--json", a->json, "print table.json on stdout instead of the summary");
   return [a] {

@@ -46,6 +46,10 @@ Action add_run_command(CLI::App& app) {
   sub->add_flag("--force", args->request.force, "replace an earlier run's results folder");
   sub->add_flag("--save-map", args->request.save_map, "also write map.pcd (voxel filtered)");
   sub->add_flag("--quiet", args->request.quiet, "no progress bar");
+  sub->add_option("--jobs", args->request.jobs,
+                  "threads: frames read and front-ended while the back end works (same results)")
+      ->check(CLI::PositiveNumber)
+      ->default_val(1);
   sub->add_flag("--strict", args->strict,
                 "exit 4 when the run is degraded or lost (run.json status)");
   sub->add_flag("--json", args->json, "print run.json on stdout instead of the summary line");

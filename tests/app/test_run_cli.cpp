@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -49,11 +50,14 @@ std::size_t lines(const fs::path& p) {
   return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
 }
 
-TEST(RunCli, SameInputTwiceGivesByteIdenticalTrajectories) {
+// The second run on two threads (frames read and front-ended while the back end works on
+// earlier ones): the same bytes as one thread.
+TEST(RunCli, SameInputTwiceOnOneAndTwoThreadsGivesByteIdenticalTrajectories) {
   const fs::path a = scratch("a");
   const fs::path b = scratch("b");
   ASSERT_EQ(run("--frames 0:25 --out " + a.string()), 0);
-  ASSERT_EQ(run("--frames 25 --out " + b.string()), 0);  // the count N is 0:N
+  // The count N is 0:N; the second run on two threads.
+  ASSERT_EQ(run("--frames 25 --jobs 2 --out " + b.string()), 0);
   EXPECT_EQ(lines(a / "trajectory.kitti"), 25U);
   EXPECT_EQ(slurp(a / "trajectory.kitti"), slurp(b / "trajectory.kitti"));
   EXPECT_EQ(slurp(a / "trajectory.tum"), slurp(b / "trajectory.tum"));
@@ -132,6 +136,41 @@ TEST(RunCli, SaveMapWritesAPcd) {
   const std::string pcd = slurp(out / "map.pcd");
   EXPECT_NE(pcd.find("FIELDS x y z"), std::string::npos);
   EXPECT_GT(pcd.size(), 1000U);
+}
+
+// A frame that cannot be read stops the run there on any number of threads: the frames
+// before it are kept (marked incomplete), the same bytes, though with two threads the frames
+// after it may already have been read when the back end reaches it.
+TEST(RunCli, ABadFrameKeepsTheFramesBeforeItOnOneAndTwoThreads) {
+  const fs::path input = scratch("bad_frame_input");
+  fs::create_directories(input);
+  const fs::path data = fs::path(kDrive) / "velodyne_points" / "data";
+  for (int i = 0; i < 12; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%010d.pcd", i);
+    fs::copy_file(data / name, input / name);
+  }
+  std::ofstream(input / "0000000007.pcd") << "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\n";
+  std::string out[2], log[2];
+  for (int jobs = 1; jobs <= 2; ++jobs) {
+    out[jobs - 1] = scratch("bad_frame_" + std::to_string(jobs)).string();
+    log[jobs - 1] = out[jobs - 1] + ".log";
+    const std::string cmd = std::string(LIDAR_SLAM_BINARY) + " run --quiet --config " + kConfig +
+                            " --input " + input.string() + " --jobs " + std::to_string(jobs) +
+                            " --out " + out[jobs - 1] + " 2>" + log[jobs - 1];
+    const int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 2) << slurp(log[jobs - 1]);
+    EXPECT_NE(slurp(log[jobs - 1]).find("0000000007.pcd"), std::string::npos)
+        << slurp(log[jobs - 1]);
+  }
+  // A new folder keeps the unfinished run under its own name (StagedFolder, kKeepIfNew).
+  const fs::path one = out[0], two = out[1];
+  ASSERT_TRUE(fs::exists(one / "trajectory.kitti")) << one;
+  EXPECT_EQ(lines(one / "trajectory.kitti"), 7U);
+  EXPECT_EQ(slurp(one / "trajectory.kitti"), slurp(two / "trajectory.kitti"));
+  EXPECT_EQ(slurp(one / "trajectory.tum"), slurp(two / "trajectory.tum"));
+  EXPECT_EQ(nlohmann::json::parse(slurp(two / "run.json"))["complete"], false);
 }
 
 TEST(RunCli, SigintStopsAfterTheCurrentFrameAndMarksTheRunIncomplete) {

@@ -1,4 +1,6 @@
 // `compare --jobs N` runs the methods at once and writes the bytes of a sequential compare.
+// With two threads for three methods the last one left runs its frames on both (the frame
+// pipeline, app/frame_pipeline.h), so this also checks that pipeline inside compare.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -46,18 +48,18 @@ std::string without_command_line(const std::string& text) {
 TEST(CompareJobs, ThreeMethodsAtOnceWriteTheBytesOfOneAtATime) {
   ASSERT_TRUE(fs::is_directory(kDrive)) << "real data missing: " << kDrive;
   const testing::ProcessScratch scratch("lidar_slam_test_compare_jobs_");
-  const fs::path one = scratch.root() / "jobs1", three = scratch.root() / "jobs3";
+  const fs::path one = scratch.root() / "jobs1", two = scratch.root() / "jobs2";
   fs::create_directories(scratch.root());
   ASSERT_EQ(compare(one, 1), 0) << read_file(one.string() + ".log");
-  ASSERT_EQ(compare(three, 3), 0) << read_file(three.string() + ".log");
+  ASSERT_EQ(compare(two, 2), 0) << read_file(two.string() + ".log");
   // The tables carry the wall-clock rate; report.md's table, the plots and results do not.
   for (const char* f : {"report.md", "trajectories.svg", "error_over_distance.svg",
                         "lego/trajectory.tum", "refined/trajectory.tum", "gpf/trajectory.tum",
                         "lego/result.json", "refined/result.json", "gpf/result.json"}) {
     const std::string a = without_command_line(read_file(one / f));
     ASSERT_GT(a.size(), 1U) << f;
-    EXPECT_TRUE(a == without_command_line(read_file(three / f)))
-        << f << " differs between --jobs 1 and --jobs 3";
+    EXPECT_TRUE(a == without_command_line(read_file(two / f)))
+        << f << " differs between --jobs 1 and --jobs 2";
   }
 }
 

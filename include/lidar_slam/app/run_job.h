@@ -17,10 +17,14 @@ struct RunRequest {
   std::string topic;            ///< bag topic of the frames (--topic); empty: the only one
   std::size_t first_frame = 0;  ///< --frames A:B (B exclusive)
   std::size_t end_frame = std::numeric_limits<std::size_t>::max();
-  std::size_t stride = 1;    ///< --stride N: every N-th frame on disk; --frames counts kept ones
-  bool force = false;        ///< allow writing into an existing results folder
-  bool save_map = false;     ///< write map.pcd
-  bool quiet = false;        ///< no progress bar
+  std::size_t stride = 1;  ///< --stride N: every N-th frame on disk; --frames counts kept ones
+  bool force = false;      ///< allow writing into an existing results folder
+  bool save_map = false;   ///< write map.pcd
+  bool quiet = false;      ///< no progress bar
+  /// Threads of the frame pipeline (app/frame_pipeline.h): a task arena of this many, at most
+  /// the cores; 0 runs in the caller's arena (compare's, shared by its methods). The outputs
+  /// are the same bytes for any number.
+  std::size_t jobs = 1;
   std::string command_line;  ///< recorded in run.json
 };
 
