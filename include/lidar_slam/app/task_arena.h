@@ -2,6 +2,7 @@
 // The one pool of threads a command works on (`--jobs N`): compare's methods and each run's
 // frame pipeline (frame_pipeline.h) are tasks of the same TBB task arena, so N caps the
 // threads of the whole command, and a thread whose own work is done helps with what is left.
+#include <oneapi/tbb/info.h>
 #include <oneapi/tbb/task_arena.h>
 
 #include <algorithm>
@@ -14,7 +15,10 @@ namespace lidar_slam {
 template <class Fn>
 auto in_task_arena(std::size_t threads, Fn&& fn) {
   if (threads == 0) return fn();
-  tbb::task_arena arena(static_cast<int>(std::min<std::size_t>(threads, 1024)));
+  // Capped here, not only by TBB's pool: the frame pipeline keeps a frame's buffers per
+  // thread of the arena (frames_in_flight), and threads beyond the cores would only hold memory.
+  const auto cores = static_cast<std::size_t>(std::max(tbb::info::default_concurrency(), 1));
+  tbb::task_arena arena(static_cast<int>(std::min(threads, cores)));
   return arena.execute(fn);
 }
 
