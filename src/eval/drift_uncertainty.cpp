@@ -57,7 +57,7 @@ DriftUncertainty drift_uncertainty(const StartAttitude& a, const Eigen::Vector3d
   }
   const Eigen::Matrix3d c0 = Eigen::Matrix3d::Identity() + bx * gain_sum;
   cov += c0 * a.noise.front() * c0.transpose();
-  const Eigen::Matrix3d leak = bx * a.drift_gain;
+  const Eigen::Matrix<double, 3, Eigen::Dynamic> leak = bx * a.drift_gain;
   cov += leak * leak.transpose();
   const Eigen::Vector3d free = bx * a.constrained_axis;
   cov += a.constrained_sigma_rad * a.constrained_sigma_rad * free * free.transpose();

@@ -41,15 +41,19 @@ Alignment align_start(const StartAttitude& start, const Eigen::Vector3d& est0,
 }
 
 /// The trajectory's largest drift rate from the start under the start attitude `a`: max over
-/// the frames past its window of |aligned estimate - reference| / path length. Past the window,
-/// so the fit has not absorbed it; the largest, so a path that comes back does not hide it.
+/// the frames past its heading window of |aligned estimate - reference| / path length, less
+/// the part an error of the roll about a's roll axis would give (that is the fit's, not the
+/// trajectory's). Past the window, so the fit has not absorbed it; the largest, so a path that
+/// comes back does not hide it.
 double measured_drift_rate(const std::vector<Eigen::Vector3d>& est,
                            const std::vector<Eigen::Vector3d>& ref, const StartAttitude& a) {
   const std::vector<double> s = cumulative_distance(ref);
   double rate = 0.0;
   for (std::size_t k = 1; k < est.size(); ++k) {
-    if (s[k] <= a.window_m) continue;
-    const Eigen::Vector3d d = a.rotation * (est[k] - est[0]) - (ref[k] - ref[0]);
+    if (s[k] <= a.heading_window_m) continue;
+    Eigen::Vector3d d = a.rotation * (est[k] - est[0]) - (ref[k] - ref[0]);
+    const Eigen::Vector3d roll = a.constrained_axis.cross(ref[k] - ref[0]);
+    if (roll.norm() > 0.0) d -= d.dot(roll.normalized()) * roll.normalized();
     rate = std::max(rate, d.norm() / s[k]);
   }
   return rate;
@@ -76,13 +80,22 @@ StartAttitude start_attitude_of(const std::vector<MatchedFrame>& matched,
   if (prior.source == "given" || !settings.start_attitude.measure_error_fraction) return prior;
   StartAttitudeOptions measured = settings.start_attitude;
   measured.estimate_error_fraction = measured_drift_rate(est, ref, prior);
+  if (prior.source == "estimated") {
+    const Eigen::Vector2d rate = measured_attitude_rate(fixes, prior, measured);
+    measured.attitude_error_deg_per_m = rate.x();
+    measured.heading_error_deg_per_m = rate.y();
+  }
   StartAttitude a = fit_start_attitude(fixes, first, settings, measured);
-  char text[200];
+  char text[320];
   std::snprintf(text, sizeof(text),
-                "; the trajectory's own error over the window taken as its measured drift rate, "
-                "%.3f %% of the path (a first pass assumed %.3f %%)",
-                100.0 * measured.estimate_error_fraction,
-                100.0 * settings.start_attitude.estimate_error_fraction);
+                "; the trajectory's own error over the windows taken as measured by a first pass: "
+                "its drift rate, %.3f %% of the path, its tilt and heading errors, %.4f and "
+                "%.4f deg per m (assumed %.3f %%, %.4f and %.4f)",
+                100.0 * measured.estimate_error_fraction, measured.attitude_error_deg_per_m,
+                measured.heading_error_deg_per_m,
+                100.0 * settings.start_attitude.estimate_error_fraction,
+                settings.start_attitude.attitude_error_deg_per_m,
+                settings.start_attitude.heading_error_deg_per_m);
   a.detail += text;
   return a;
 }

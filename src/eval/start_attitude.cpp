@@ -94,13 +94,6 @@ Eigen::Matrix3d slam_gain(const std::vector<Eigen::Matrix3d>& gain, const Prepar
   return m;
 }
 
-/// Covariance of theta from both the reference noise and the trajectory's drift model.
-Eigen::Matrix3d total_covariance(const std::vector<Eigen::Matrix3d>& gain, const Prepared& p) {
-  const std::vector<Eigen::Matrix3d> noise(p.ref_noise.begin(), p.ref_noise.begin() + gain.size());
-  const Eigen::Matrix3d m = slam_gain(gain, p);
-  return theta_covariance(gain, noise) + m * m.transpose();
-}
-
 /// Largest 1-sigma (radians) of the rotation error; infinity when singular.
 double worst_sigma(const Eigen::Matrix3d& cov) {
   if (!cov.allFinite()) return std::numeric_limits<double>::infinity();
@@ -157,24 +150,138 @@ std::size_t grow_window(const Prepared& p, const StartAttitudeOptions& o, Axes a
   return hi;
 }
 
-/// The window (fix count) whose rotation about `axes` (a function of the window) has the
-/// smallest 1-sigma under the weights `w`, reference noise and the trajectory's error taken as
-/// independent from fix to fix. Ties go to the shorter window.
-template <class Axes>
-std::size_t best_window(const Prepared& p, const StartAttitudeOptions& o, Axes axes_of,
-                        const std::vector<double>& w) {
-  const auto [lo, hi] = window_bounds(p.s, o);
-  std::size_t best = hi;
-  double best_sigma = std::numeric_limits<double>::infinity();
-  for (std::size_t n = lo; n < hi; ++n) {
-    const std::vector<Eigen::Matrix3d> g = fit_gains(p, n, axes_of(n), w);
-    Eigen::Matrix3d cov = theta_covariance(g, {p.ref_noise.begin(), p.ref_noise.begin() + n});
-    for (std::size_t k = 1; k < n; ++k) cov += p.drift[k] * p.drift[k] * g[k] * g[k].transpose();
-    const double sigma = worst_sigma(cov);
-    if (sigma < best_sigma) {
-      best_sigma = sigma;
-      best = n;
-    }
+/// The path cut into segments of at least roll_segment_m, as a Prepared whose entry j (j >= 1)
+/// is segment j, so the displacement fit's helpers apply to it unchanged; entry 0 is empty.
+/// A segment's error is its reference noise (both ends) and the trajectory's attitude error
+/// where it ends, which grows from the start: segments, unlike displacements from the start,
+/// do not carry the position error the trajectory has gathered before them.
+struct Segmented {
+  Prepared p;                           ///< dr/de: segment displacements; s: path at its end
+  std::vector<std::size_t> from, to;    ///< the segment's fixes
+  std::vector<double> length, sigma_m;  ///< reference length; largest reference 1-sigma, m
+  /// The segment's own error beyond the attitude model (a jump at a turn), 1-sigma, m.
+  std::vector<double> jitter_m;
+};
+
+Segmented segments_of(const Prepared& p, double segment_m) {
+  Segmented g;
+  auto add = [&](std::size_t a, std::size_t k) {
+    const Eigen::Matrix3d noise =
+        a == k ? Eigen::Matrix3d::Zero().eval() : Eigen::Matrix3d(p.ref_noise[k] + p.ref_noise[a]);
+    g.p.dr.push_back(p.dr[k] - p.dr[a]);
+    g.p.de.push_back(p.de[k] - p.de[a]);
+    g.p.s.push_back(p.s[k]);
+    g.p.ref_noise.push_back(noise);
+    g.from.push_back(a);
+    g.to.push_back(k);
+    g.length.push_back(p.s[k] - p.s[a]);
+    g.sigma_m.push_back(std::sqrt(noise.diagonal().maxCoeff()));
+    g.jitter_m.push_back(0.0);
+  };
+  add(0, 0);
+  std::size_t a = 0;
+  for (std::size_t k = 1; k < p.s.size(); ++k) {
+    if (p.s[k] - p.s[a] < segment_m) continue;
+    add(a, k);
+    a = k;
+  }
+  return g;
+}
+
+/// The rotation vector (rad) taking the segment `e` (rotated into ENU) onto the reference's `r`.
+Eigen::Vector3d segment_turn(const Eigen::Vector3d& e, const Eigen::Vector3d& r) {
+  const Eigen::Vector3d c = e.cross(r);
+  if (!(c.norm() > 0.0)) return Eigen::Vector3d::Zero();
+  return c.normalized() * std::atan2(c.norm(), e.dot(r));
+}
+
+/// `v` less its part along the unit vector `axis`: of a segment's turn, what an error of the
+/// roll about `axis` (the fit's, not the trajectory's) cannot have put there.
+Eigen::Vector3d off_axis(const Eigen::Vector3d& v, const Eigen::Vector3d& axis) {
+  return v - v.dot(axis) * axis;
+}
+
+/// Weights of the segments under an attitude error growing at `rate` (rad per m of path about
+/// the ENU axes: tilt, tilt, heading); the roll fit sees the tilt.
+std::vector<double> segment_weights(const Segmented& g, const Eigen::Vector3d& rate) {
+  std::vector<double> w(g.length.size(), 0.0);
+  for (std::size_t j = 1; j < w.size(); ++j) {
+    const double e = rate.x() * g.p.s[j] * g.length[j];
+    w[j] = 1.0 / (g.sigma_m[j] * g.sigma_m[j] + e * e + g.jitter_m[j] * g.jitter_m[j]);
+  }
+  return w;
+}
+
+/// Segment gains as per-fix gains (theta = sum_k G_k (noise_k - noise_0)).
+std::vector<Eigen::Matrix3d> per_fix_gains(const Segmented& g,
+                                           const std::vector<Eigen::Matrix3d>& gain) {
+  std::vector<Eigen::Matrix3d> out(g.to[gain.size() - 1] + 1, Eigen::Matrix3d::Zero());
+  for (std::size_t j = 1; j < gain.size(); ++j) {
+    out[g.to[j]] += gain[j];
+    out[g.from[j]] -= gain[j];
+  }
+  return out;
+}
+
+/// The trajectory's attitude error in theta, as theta += D xi, xi ~ N(0, I) (D is 3 x 6): a
+/// segment turned by alpha (1-sigma rate * s per axis) is off by alpha x dr. Both one direction
+/// for the whole path (which a fit can partly cancel between segments) and independent from
+/// segment to segment (which it cannot), since the trajectory's error is a mix of both.
+Eigen::Matrix<double, 3, 6> attitude_gain(const Segmented& g,
+                                          const std::vector<Eigen::Matrix3d>& gain,
+                                          const Eigen::Vector3d& rate) {
+  Eigen::Matrix3d common = Eigen::Matrix3d::Zero(), independent = Eigen::Matrix3d::Zero();
+  for (std::size_t j = 1; j < gain.size(); ++j) {
+    const Eigen::Matrix3d d = g.p.s[j] * gain[j] * skew(g.p.dr[j]) * rate.asDiagonal();
+    common += d;
+    independent +=
+        d * d.transpose() + g.jitter_m[j] * g.jitter_m[j] * gain[j] * gain[j].transpose();
+  }
+  Eigen::Matrix<double, 3, 6> out;
+  out << common, Eigen::Matrix3d::Zero();
+  if (!independent.allFinite()) {
+    out.setConstant(std::numeric_limits<double>::infinity());
+    return out;
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(independent);
+  out.rightCols<3>() =
+      eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+  return out;
+}
+
+/// The roll fit on the first m segments: its gains, per fix, and its attitude-error gain.
+struct RollFit {
+  std::vector<Eigen::Matrix3d> gain;  ///< per fix
+  Eigen::Matrix<double, 3, 6> drift = Eigen::Matrix<double, 3, 6>::Zero();
+  double sigma = std::numeric_limits<double>::infinity();  ///< rad
+  std::size_t segments = 0;
+  double window_m = 0.0;  ///< reference path length at its last segment's end
+};
+
+RollFit roll_fit(const Prepared& p, const Segmented& g, std::size_t m, const Eigen::Vector3d& u,
+                 const std::vector<double>& w, const Eigen::Vector3d& rate) {
+  RollFit f;
+  f.segments = m;
+  const std::vector<Eigen::Matrix3d> gain = fit_gains(g.p, m + 1, u, w);
+  f.gain = per_fix_gains(g, gain);
+  f.drift = attitude_gain(g, gain, rate);
+  if (!f.drift.allFinite()) return f;
+  const std::vector<Eigen::Matrix3d> noise(p.ref_noise.begin(),
+                                           p.ref_noise.begin() + f.gain.size());
+  f.sigma = worst_sigma(theta_covariance(f.gain, noise) + f.drift * f.drift.transpose());
+  return f;
+}
+
+/// The roll window (segment count) with the smallest 1-sigma, up to roll_window_fraction of the
+/// path; ties go to the shorter window.
+RollFit best_roll_fit(const Prepared& p, const Segmented& g, const Eigen::Vector3d& u,
+                      const std::vector<double>& w, const Eigen::Vector3d& rate,
+                      const StartAttitudeOptions& o) {
+  RollFit best;
+  const double cap = o.roll_window_fraction * p.s.back();
+  for (std::size_t m = 1; m < g.length.size() && g.p.s[m] <= cap; ++m) {
+    RollFit f = roll_fit(p, g, m, u, w, rate);
+    if (f.sigma < best.sigma) best = std::move(f);
   }
   return best;
 }
@@ -206,9 +313,9 @@ Eigen::Matrix3d euler_covariance(const Eigen::Matrix3d& attitude, const Eigen::M
   return jac * cov * jac.transpose();
 }
 
-/// Rotates `r` about `axis` (ENU) to the angle that makes the vehicle's roll zero.
-Eigen::Matrix3d zero_roll_about(const Eigen::Matrix3d& r, const Eigen::Matrix3d& first,
-                                const Eigen::Vector3d& axis) {
+/// The angle about `axis` (ENU) that, applied on the left of `r`, makes the vehicle's roll zero.
+double zero_roll_angle(const Eigen::Matrix3d& r, const Eigen::Matrix3d& first,
+                       const Eigen::Vector3d& axis) {
   auto roll_at = [&](double phi) {
     return euler_rpy(Eigen::AngleAxisd(phi, axis).toRotationMatrix() * r * first).x();
   };
@@ -226,7 +333,7 @@ Eigen::Matrix3d zero_roll_about(const Eigen::Matrix3d& r, const Eigen::Matrix3d&
       a = c;
     }
   }
-  return Eigen::AngleAxisd(0.5 * (a + b), axis).toRotationMatrix() * r;
+  return 0.5 * (a + b);
 }
 
 std::string deg_text(double rad) {
@@ -243,7 +350,8 @@ std::vector<Eigen::Matrix3d> add_gains(std::vector<Eigen::Matrix3d> a,
   return a;
 }
 
-/// Fills the angles and their sigmas from the rotation and the error model.
+/// Fills the angles and their sigmas from the rotation and the error model (a.gain,
+/// a.drift_gain, the constrained angle).
 void finish(StartAttitude& a, const Eigen::Matrix3d& first, const StartAttitudeOptions& o,
             const Prepared& p) {
   const std::size_t n = std::max<std::size_t>(1, a.gain.size());
@@ -252,8 +360,7 @@ void finish(StartAttitude& a, const Eigen::Matrix3d& first, const StartAttitudeO
   a.window_m = p.s[n - 1];
   a.error_fraction = o.estimate_error_fraction;
   a.noise.assign(p.ref_noise.begin(), p.ref_noise.begin() + n);
-  a.drift_gain = slam_gain(a.gain, p);
-  Eigen::Matrix3d cov = total_covariance(a.gain, p);
+  Eigen::Matrix3d cov = theta_covariance(a.gain, a.noise) + a.drift_gain * a.drift_gain.transpose();
   cov += a.constrained_sigma_rad * a.constrained_sigma_rad * a.constrained_axis *
          a.constrained_axis.transpose();
   const Eigen::Matrix3d attitude = a.rotation * first;
@@ -279,6 +386,89 @@ std::string vehicle_angle_name(const Eigen::Matrix3d& attitude, const Eigen::Vec
   Eigen::Index i = 0;
   v.maxCoeff(&i);
   return i == 0 ? "roll" : (i == 1 ? "pitch" : "yaw");
+}
+
+/// The roll about `u` (left of `direction`) that the path's segments say, with its fit (an
+/// infinite sigma when no window resolves it). Each segment's own error under a first fit (a
+/// jump at a turn is not an attitude error that grows from the start) is taken as its error
+/// too, and the roll refitted.
+std::pair<RollFit, double> path_roll(const Prepared& p, const Eigen::Matrix3d& direction,
+                                     const Eigen::Vector3d& u, const StartAttitudeOptions& o) {
+  const Eigen::Vector3d rate =
+      kDeg * Eigen::Vector3d(o.attitude_error_deg_per_m, o.attitude_error_deg_per_m,
+                             o.heading_error_deg_per_m);
+  Segmented g = segments_of(p, o.roll_segment_m);
+  std::vector<double> w = segment_weights(g, rate);
+  RollFit f = best_roll_fit(p, g, u, w, rate, o);
+  if (!std::isfinite(f.sigma)) return {f, 0.0};
+  const Eigen::Matrix3d first_fit =
+      Eigen::AngleAxisd(fit_about(g.p, f.segments + 1, direction, u, w), u) * direction;
+  for (std::size_t j = 1; j < g.length.size(); ++j) {
+    const double seen = off_axis(segment_turn(first_fit * g.p.de[j], g.p.dr[j]), u).norm();
+    g.jitter_m[j] = std::max(0.0, seen * g.length[j] - 2.0 * g.sigma_m[j]);  // beyond noise
+  }
+  w = segment_weights(g, rate);
+  f = best_roll_fit(p, g, u, w, rate, o);
+  if (!std::isfinite(f.sigma)) return {f, 0.0};
+  f.window_m = g.p.s[f.segments];
+  return {f, fit_about(g.p, f.segments + 1, direction, u, w)};
+}
+
+/// The roll's sentence for reports, and the unobservable flag when the prior weighs more.
+void describe_roll(StartAttitude& a, const RollFit& f, double k, const Eigen::Matrix3d& first,
+                   const StartAttitudeOptions& o) {
+  char text[320];
+  if (k > 0.0) {
+    std::snprintf(text, sizeof(text),
+                  "roll about it on %.0f m segments of the first %.1f m (1-sigma %.2f deg, the "
+                  "trajectory's tilt error taken as %.4f deg per m) fused with the prior of a "
+                  "level vehicle (roll 0 +- %.1f deg): %.0f %% the path's",
+                  o.roll_segment_m, f.window_m, f.sigma / kDeg, o.attitude_error_deg_per_m,
+                  o.unobservable_bound_deg, 100.0 * k);
+  } else {
+    std::snprintf(text, sizeof(text),
+                  "the path never turns enough to show the roll about it: the vehicle's roll "
+                  "is the prior's, 0 +- %.1f deg (1-sigma)",
+                  o.unobservable_bound_deg);
+  }
+  a.detail = text;
+  if (k >= 0.5) return;  // the path says more than the prior
+  a.unobservable = vehicle_angle_name(a.rotation * first, a.constrained_axis);
+  a.constraint = "the rotation about the travel direction is mostly the prior's (" +
+                 std::to_string(static_cast<int>(std::lround(100.0 * (1.0 - k)))) +
+                 " %): the vehicle's roll 0 with a bound of +-" +
+                 deg_text(o.unobservable_bound_deg * kDeg) + " deg (1-sigma)";
+}
+
+/// Roll about the travel direction `u`: the path's segments say it once the path turns (a
+/// straight stretch never does); the prior says the vehicle's roll is 0 +-
+/// unobservable_bound_deg. The two are fused by their information (MAP), so a roll the path
+/// barely sees stays near the prior with the prior's bound, and one it sees well is the
+/// path's. Sets rotation, gain (per fix), drift_gain, the constrained angle (the prior's
+/// share), roll_window_m and the roll's part of detail.
+void fuse_roll(StartAttitude& a, const Prepared& p, const Eigen::Matrix3d& direction,
+               const Eigen::Matrix3d& first, const Eigen::Vector3d& u,
+               const StartAttitudeOptions& o) {
+  const auto [f, data] = path_roll(p, direction, u, o);
+  const double prior = o.unobservable_bound_deg * kDeg;
+  const double zero = zero_roll_angle(direction, first, u);
+  // Weight of the path's estimate; 0 when no window resolves the roll at all.
+  const double k =
+      std::isfinite(f.sigma) ? prior * prior / (prior * prior + f.sigma * f.sigma) : 0.0;
+  double phi = zero;
+  a.drift_gain = Eigen::Matrix<double, 3, 6>::Zero();
+  if (k > 0.0) {
+    phi += k * std::remainder(data - zero, 2.0 * M_PI);
+    a.gain = f.gain;
+    for (auto& gk : a.gain) gk *= k;
+    a.drift_gain = k * f.drift;
+    a.roll_window_m = f.window_m;
+  }
+  a.rotation = Eigen::AngleAxisd(phi, u) * direction;
+  a.attitude_error_deg_per_m = o.attitude_error_deg_per_m;
+  a.constrained_axis = u;
+  a.constrained_sigma_rad = (1.0 - k) * prior;
+  describe_roll(a, f, k, first, o);
 }
 
 }  // namespace
@@ -337,35 +527,56 @@ StartAttitude estimate_start_attitude(const std::vector<AttitudeFix>& fixes,
   a.source = "estimated";
   const Eigen::Matrix3d direction = wahba(p, n1);
   const std::vector<Eigen::Matrix3d> g1 = fit_gains(p, n1, normal_plane(u), p.w_ref);
-  // Roll about the travel direction: needs a turn or a climb, so a longer window, weighted by
-  // the trajectory's error model as well, since that error grows along it.
-  const Eigen::MatrixXd axis = u;
-  const std::size_t n2 = best_window(
-      p, o, [&](std::size_t) { return axis; }, p.w_total);
-  const std::vector<Eigen::Matrix3d> g2 = fit_gains(p, n2, axis, p.w_total);
-  // Use the data unless they say less than the bound assumed for an unseen roll.
-  if (worst_sigma(total_covariance(g2, p)) < o.unobservable_bound_deg * kDeg) {
-    a.rotation = Eigen::AngleAxisd(fit_about(p, n2, direction, u, p.w_total), u) * direction;
-    a.gain = add_gains(g1, g2);
-  } else {
-    a.rotation = zero_roll_about(direction, first, u);
-    a.gain = g1;
-    a.constrained_axis = u;
-    a.constrained_sigma_rad = o.unobservable_bound_deg * kDeg;
-    a.unobservable = vehicle_angle_name(a.rotation * first, u);
-    a.constraint = "the rotation about the travel direction is unobservable within the first " +
-                   std::to_string(static_cast<int>(p.s[n2 - 1])) +
-                   " m: the vehicle's roll is set to 0, with a bound of +-" +
-                   deg_text(a.constrained_sigma_rad) + " deg (1-sigma)";
-  }
+  a.heading_window_m = p.s[n1 - 1];
+  fuse_roll(a, p, direction, first, u, o);
+  a.gain = add_gains(g1, a.gain);
+  Eigen::Matrix<double, 3, Eigen::Dynamic> drift(3, 3 + a.drift_gain.cols());
+  drift << slam_gain(g1, p), a.drift_gain;
+  a.drift_gain = drift;
   finish(a, first, o, p);
   char text[160];
-  std::snprintf(text, sizeof(text),
-                "heading and slope of travel fitted on the first %.1f m, roll about it on the "
-                "first %.1f m",
-                p.s[n1 - 1], p.s[n2 - 1]);
-  a.detail = std::string(text) + (a.unobservable.empty() ? "" : "; " + a.constraint);
+  std::snprintf(text, sizeof(text), "heading and slope of travel fitted on the first %.1f m, ",
+                a.heading_window_m);
+  a.detail = std::string(text) + a.detail;
   return a;
+}
+
+Eigen::Vector2d measured_attitude_rate(const std::vector<AttitudeFix>& fixes,
+                                       const StartAttitude& a, const StartAttitudeOptions& o) {
+  if (fixes.size() < 2) return Eigen::Vector2d::Zero();
+  const Segmented g = segments_of(prepare(fixes, o), o.roll_segment_m);
+  // Tilt about the horizontal axis normal to the roll axis, and heading.
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ(), side = z.cross(a.constrained_axis);
+  const Eigen::Vector3d tilt_axis =
+      side.norm() > 0.0 ? Eigen::Vector3d(side.normalized()) : Eigen::Vector3d::UnitX();
+  std::vector<Eigen::Vector2d> angle(g.length.size(), Eigen::Vector2d::Zero());
+  for (std::size_t j = 1; j < g.length.size(); ++j) {
+    const Eigen::Vector3d t = segment_turn(a.rotation * g.p.de[j], g.p.dr[j]);
+    // Less the reference noise (1-sigma, in quadrature): vertical for the tilt, horizontal for
+    // the heading.
+    const Eigen::Matrix3d& n = g.p.ref_noise[j];
+    const Eigen::Vector2d seen(t.dot(tilt_axis), t.dot(z));
+    const Eigen::Vector2d noise = Eigen::Vector2d(n(2, 2), n(0, 0)) / (g.length[j] * g.length[j]);
+    angle[j] = (seen.array().square() - noise.array()).max(0.0).sqrt().matrix();
+  }
+  // An attitude error persists from segment to segment; a jump at a turn does not, and is the
+  // segment's own error (fuse_roll's jitter): the median of each run of kRun segments.
+  constexpr std::size_t kRun = 5;
+  Eigen::Vector2d rate = Eigen::Vector2d::Zero();
+  for (std::size_t j = 1; j + kRun <= angle.size(); ++j) {
+    if (g.p.s[j] - g.length[j] < a.heading_window_m) continue;
+    for (int axis = 0; axis < 2; ++axis) {
+      std::vector<double> run;
+      for (std::size_t i = j; i < j + kRun; ++i) run.push_back(angle[i](axis));
+      std::nth_element(run.begin(), run.begin() + kRun / 2, run.end());
+      rate(axis) = std::max(rate(axis), run[kRun / 2] / g.p.s[j + kRun - 1]);
+    }
+  }
+  // A heading drift is about the trajectory's own vertical, tilted like the start: in ENU it
+  // is a tilt error too, by the tangent of that tilt.
+  const double start_tilt = std::acos(std::clamp(a.rotation.col(2).z(), -1.0, 1.0));
+  rate.x() = std::max(rate.x(), rate.y() * std::tan(std::min(start_tilt, 0.25 * M_PI)));
+  return rate / kDeg;
 }
 
 StartAttitude given_start_attitude(const GivenAttitude& g, const std::vector<AttitudeFix>& fixes,
@@ -391,6 +602,7 @@ StartAttitude given_start_attitude(const GivenAttitude& g, const std::vector<Att
                                  Eigen::Vector3d::UnitZ()) *
                pre;
   a.gain = fit_gains(p, n, z, p.w_ref);
+  a.drift_gain = slam_gain(a.gain, p);
   finish(a, first, o, p);
   a.detail = "roll and pitch given (--start-attitude), yaw fitted " + window_text(a);
   return a;

@@ -80,10 +80,10 @@ TEST(SimulatedTiltedStart, From0To12DegreesTheGpsDriftIsTheExactOneWithinItsUnce
     EXPECT_NEAR(gps.drift.drift_pct, exact.drift.drift_pct, 0.25);
     EXPECT_LE(std::abs(gps.drift.drift_pct - exact.drift.drift_pct),
               gps.drift_uncertainty.sigma_pct);
-    // The roll about the first leg is fitted through the turns past 120 m, where this estimate
-    // is metres off: 0.1 / 0.5 / 0.6 / 1.2 deg wrong at 0 / 4 / 8 / 12 deg, which moves the end
-    // by up to 3.1 m vertically (1.6 m at 8 deg). The log cannot fix it closer, so the vertical
-    // drift must be within 1 m or carry a 1-sigma that says so (8.8-10.6 m here).
+    // The roll about the first leg is fitted on the segments through the turns past 120 m:
+    // 0.03 / 0.19 / 0.36 / 0.67 deg wrong at 0 / 4 / 8 / 12 deg, which moves the end by up to
+    // 1.8 m vertically (0.9 m at 8 deg). The vertical drift must be within 1 m or carry a
+    // 1-sigma that says so (1.30-2.07 m here).
     const double miss = std::abs(gps.drift.vertical_drift_m - exact.drift.vertical_drift_m);
     EXPECT_LE(miss, std::max(1.0, gps.drift_uncertainty.vertical_sigma_m));
     EXPECT_NEAR(gps.start_attitude->pitch.deg, rpy.y(), 0.5);

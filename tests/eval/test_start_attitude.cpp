@@ -56,8 +56,10 @@ TEST(StartAttitude, RecoversEveryAngleOfATiltedStartOnACurvedDrive) {
   EXPECT_NEAR(a.pitch.deg, -6.0, 0.05);
   EXPECT_NEAR(a.yaw.deg, 30.0, 0.05);
   EXPECT_TRUE(a.unobservable.empty()) << a.detail;
-  EXPECT_NEAR(r.drift.final_drift_m, 0.0, 1e-6);
-  EXPECT_NEAR(r.drift.vertical_drift_m, 0.0, 1e-6);
+  // The roll is the path's fused with the prior of a level vehicle (0 +- 10 deg), whose weight
+  // against this exact path pulls it by about 1e-4 deg: 1 mm at the end.
+  EXPECT_NEAR(r.drift.final_drift_m, 0.0, 0.005);
+  EXPECT_NEAR(r.drift.vertical_drift_m, 0.0, 0.005);
 }
 
 TEST(StartAttitude, AStraightDriveFixesHeadingAndSlopeAndSaysRollIsUnobservable) {
@@ -81,7 +83,8 @@ TEST(StartAttitude, TheOldYawOnlyFitTakesATiltedStartForDrift) {
   EvalSettings s;
   s.align = "first-metres";
   EXPECT_GT(evaluate(d.estimate, d.reference, s).drift.vertical_drift_m, 5.0);
-  EXPECT_LT(evaluate(d.estimate, d.reference, start_attitude_settings()).drift.final_drift_m, 1e-6);
+  EXPECT_LT(evaluate(d.estimate, d.reference, start_attitude_settings()).drift.final_drift_m,
+            0.005);  // the level-vehicle prior's pull, as above
 }
 
 TEST(StartAttitude, AGivenAttitudeIsUsedAndAMissingYawIsFitted) {
@@ -128,6 +131,8 @@ TEST(DriftUncertainty, PropagatedSigmaMatchesAMonteCarloOfReferenceNoise) {
   const Reference clean = positions_of(transformed(level, tilted_start()));
   EvalSettings s = start_attitude_settings();
   s.start_attitude.estimate_error_fraction = 0.0;  // reference noise only
+  s.start_attitude.attitude_error_deg_per_m = 0.0;
+  s.start_attitude.heading_error_deg_per_m = 0.0;
   s.start_attitude.measure_error_fraction = false;
   std::mt19937 rng(7);
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -202,7 +207,7 @@ Trajectory badly_drifting(const Trajectory& level, double yaw_rate, double roll_
 
 TEST(StartAttitude, ARollTheLogCannotFixShowsAsAWideVerticalUncertainty) {
   // The first turn after 100 m, where this trajectory is already metres off: the roll fit
-  // cannot tell that error from a rotation. The error rate the first alignment measures (5.4 %)
+  // cannot tell that error from a rotation. The error rate the first alignment measures (4.3 %)
   // must set the stated sigmas, and they must cover what the exact poses say. (On the full
   // offroad_atv trail the a priori 1 % did not: tests/regression/gps_acceptance.sh.)
   const Trajectory level = curved_drive(1400, 0.0, 5.0, 20.0, 0.05);
@@ -218,7 +223,7 @@ TEST(StartAttitude, ARollTheLogCannotFixShowsAsAWideVerticalUncertainty) {
   const EvalResult old = evaluate(estimate, rtk, prior);
   const double miss = std::abs(gps.drift.vertical_drift_m - exact.drift.vertical_drift_m);
   SCOPED_TRACE(gps.start_attitude->detail);
-  EXPECT_NEAR(gps.start_attitude->error_fraction, 0.054, 0.005);
+  EXPECT_NEAR(gps.start_attitude->error_fraction, 0.043, 0.005);
   EXPECT_DOUBLE_EQ(old.start_attitude->error_fraction, 0.01);
   EXPECT_LE(miss, gps.drift_uncertainty.vertical_sigma_m);
   EXPECT_GT(gps.drift_uncertainty.vertical_sigma_m, 2.0 * old.drift_uncertainty.vertical_sigma_m);

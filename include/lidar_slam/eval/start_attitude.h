@@ -38,8 +38,20 @@ struct StartAttitudeOptions {
   /// An angle with a larger 1-sigma is reported as not observable (it is still estimated
   /// unless its 1-sigma exceeds unobservable_bound_deg), degrees.
   double observable_sigma_deg = 1.0;
-  /// 1-sigma assumed for a constrained angle (the roll of a vehicle on a slope), degrees.
+  /// 1-sigma of the prior on the vehicle's start roll (0: level about its travel direction),
+  /// fused with what the path's turns say about it, degrees.
   double unobservable_bound_deg = 10.0;
+  /// Length of the path segments whose directions the roll is fitted on, m of reference path.
+  double roll_segment_m = 10.0;
+  /// The roll window never grows past this fraction of the matched path.
+  double roll_window_fraction = 1.0;
+  /// The trajectory's tilt error (about a horizontal axis) at distance s taken as this rate
+  /// times s, in the roll fit and its uncertainty: the a priori figure of a first pass (1 deg
+  /// per 100 m); evaluate() refits with the rate that pass measures on the path's segments
+  /// (see measured_attitude_rate), deg per m.
+  double attitude_error_deg_per_m = 0.01;
+  /// The same for its heading error (about the vertical), deg per m.
+  double heading_error_deg_per_m = 0.01;
   /// Reference horizontal 1-sigma where the log states none, m.
   double default_sigma_m = 0.05;
   /// Vertical 1-sigma of a GNSS fix relative to its stated horizontal one (about 2 for RTK).
@@ -85,8 +97,14 @@ struct StartAttitude {
   double constrained_sigma_rad = 0.0;
   /// Per-fix reference noise covariance (ENU, m^2), for the window frames.
   std::vector<Eigen::Matrix3d> noise;
-  /// The trajectory drift model's effect: theta += drift_gain * xi, xi ~ N(0, I).
-  Eigen::Matrix3d drift_gain = Eigen::Matrix3d::Zero();
+  /// The trajectory drift model's effect: theta += drift_gain * xi, xi ~ N(0, I): one column
+  /// block for its position error in the heading window, one for its attitude error in the
+  /// roll window (taken as independent).
+  Eigen::Matrix<double, 3, Eigen::Dynamic> drift_gain = Eigen::Matrix3d::Zero();
+  /// The trajectory's attitude error rate the roll fit assumed, deg per m; 0 when not fitted.
+  double attitude_error_deg_per_m = 0.0;
+  double heading_window_m = 0.0;  ///< reference path length of the heading/slope window, m
+  double roll_window_m = 0.0;     ///< reference path length of the roll window, m
 };
 
 /// Roll, pitch, yaw (radians) of R = Rz(yaw) Ry(pitch) Rx(roll).
@@ -102,6 +120,15 @@ Eigen::Matrix3d fix_noise(double sigma_h_m, const StartAttitudeOptions& options)
 StartAttitude estimate_start_attitude(const std::vector<AttitudeFix>& fixes,
                                       const Eigen::Matrix3d& first_rotation,
                                       const StartAttitudeOptions& options);
+
+/// The trajectory's tilt and heading error rates under the start attitude `a` (deg per m):
+/// the largest, over the path past a's heading window, of the median of 5 consecutive
+/// segments' error angle (the estimate's segment rotated by a against the reference's, less
+/// twice its reference-noise 1-sigma) over the distance from the start. The tilt is about the
+/// horizontal axis normal to a's roll axis (about the roll axis itself, the roll fit may have
+/// put the error); the median, so a jump at one turn (which does not persist) does not count.
+Eigen::Vector2d measured_attitude_rate(const std::vector<AttitudeFix>& fixes,
+                                       const StartAttitude& a, const StartAttitudeOptions& options);
 
 /// The user's attitude; a missing yaw is fitted on the window as the estimate would.
 StartAttitude given_start_attitude(const GivenAttitude& given,
