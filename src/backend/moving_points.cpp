@@ -28,7 +28,7 @@ std::vector<Eigen::Vector3f> non_ground(const Features& f) {
 
 }  // namespace
 
-bool MovingPointFilter::moved_with_vehicle(const Eigen::Vector3f& p,
+bool MovingPointFilter::moved_with_vehicle(const KdTree3& last, const Eigen::Vector3f& p,
                                            const Eigen::Isometry3f& motion) const {
   const auto gate = static_cast<float>(options_.match_distance);
   const Eigen::Vector3f predicted = motion * p;
@@ -36,15 +36,28 @@ bool MovingPointFilter::moved_with_vehicle(const Eigen::Vector3f& p,
   if ((predicted - p).squaredNorm() < min_shift * min_shift) return false;
   thread_local std::vector<int> index;
   thread_local std::vector<float> sq;
-  last_.nearest(p, 1, index, sq);
+  last.nearest(p, 1, index, sq);
   if (sq.empty() || sq[0] > gate * gate) return false;
-  last_.nearest(predicted, 1, index, sq);
+  last.nearest(predicted, 1, index, sq);
   return sq.empty() || sq[0] > gate * gate;
 }
 
-double MovingPointFilter::remove_moving(Features& features, const Eigen::Isometry3d& motion) const {
-  if (!options_.enabled || !has_last_ || last_.size() == 0) return 0.0;
-  const Eigen::Isometry3f m = motion.cast<float>();
+const MovingPointFilter::Reference* MovingPointFilter::reference_for(
+    const Eigen::Isometry3d& predicted) const {
+  // The newest scan the prediction has moved far enough from: older ones differ from this
+  // one by more occlusion and resampling, which a static point can fail by chance.
+  const double min_shift = options_.min_shift_ratio * options_.match_distance;
+  for (auto it = kept_.rbegin(); it != kept_.rend(); ++it) {
+    if ((it->pose.inverse() * predicted).translation().norm() >= min_shift) return &*it;
+  }
+  return nullptr;
+}
+
+double MovingPointFilter::remove_moving(Features& features,
+                                        const Eigen::Isometry3d& predicted) const {
+  const Reference* ref = options_.enabled ? reference_for(predicted) : nullptr;
+  if (ref == nullptr || ref->points.size() == 0) return 0.0;
+  const Eigen::Isometry3f m = (ref->pose.inverse() * predicted).cast<float>();
   std::size_t seen = 0;
   std::size_t removed = 0;
   // sharp and flat are subsets of less_sharp and less_flat: counted once, from the latter.
@@ -52,7 +65,7 @@ double MovingPointFilter::remove_moving(Features& features, const Eigen::Isometr
     const bool counted = &cloud != &features.sharp && &cloud != &features.flat;
     const auto end = std::remove_if(cloud.begin(), cloud.end(), [&](const FeaturePoint& f) {
       if (f.ground) return false;
-      const bool moving = moved_with_vehicle(f.p, m);
+      const bool moving = moved_with_vehicle(ref->points, f.p, m);
       seen += counted ? 1 : 0;
       removed += counted && moving ? 1 : 0;
       return moving;
@@ -62,10 +75,10 @@ double MovingPointFilter::remove_moving(Features& features, const Eigen::Isometr
   return seen == 0 ? 0.0 : static_cast<double>(removed) / static_cast<double>(seen);
 }
 
-void MovingPointFilter::keep_as_reference(const Features& features) {
+void MovingPointFilter::keep_as_reference(const Features& features, const Eigen::Isometry3d& pose) {
   if (!options_.enabled) return;
-  last_ = KdTree3(non_ground(features));
-  has_last_ = true;
+  kept_.push_back({KdTree3(non_ground(features)), pose});
+  while (kept_.size() > static_cast<std::size_t>(options_.window)) kept_.pop_front();
 }
 
 }  // namespace lidar_slam

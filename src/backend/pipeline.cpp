@@ -60,15 +60,14 @@ SlamPipeline::SlamPipeline(const Config& config)
 
 FrameEstimate SlamPipeline::process(const Features& scan) {
   FrameEstimate estimate;
-  // Points moving with the vehicle are found against the whole last scan, then kept out of
+  // Points moving with the vehicle are found against the recent whole scans, then kept out of
   // every registration and of the map.
-  Features input;
-  if (config_.moving.enabled) {
-    input = scan;
-    estimate.moving_share = moving_.remove_moving(input, velocity_);
-    moving_.keep_as_reference(scan);
-  }
-  return process_static(config_.moving.enabled ? input : scan, estimate);
+  if (!config_.moving.enabled) return process_static(scan, estimate);
+  Features input = scan;
+  estimate.moving_share = moving_.remove_moving(input, last_pose_ * velocity_);
+  process_static(input, estimate);
+  moving_.keep_as_reference(scan, estimate.pose);
+  return estimate;
 }
 
 FrameEstimate SlamPipeline::process_static(const Features& input, FrameEstimate& estimate) {

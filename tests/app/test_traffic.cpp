@@ -114,7 +114,8 @@ nlohmann::json run_json(const fs::path& run_dir) {
   return nlohmann::json::parse(in);
 }
 
-// Measured 2026-12-21: 4.5 mm with the shipped config, 5.7 mm with the moving-point filter.
+// Measured 2026-12-22: 4.5 mm with the shipped config, 5.0 mm with the moving-point filter
+// (window 10).
 TEST(TrafficStandstill, StandingAtTheLightWhileATruckPassesTheEstimateStaysPut) {
   const fs::path shipped = run("shipped");
   EXPECT_LT(drift_while_stopped(shipped), 0.02);

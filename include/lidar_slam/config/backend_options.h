@@ -136,6 +136,9 @@ struct MovingOptions {
   /// The prediction must move the point at least this many times match_distance; slower,
   /// the two hypotheses cannot be told apart and every point is kept.
   double min_shift_ratio = 3.0;
+  /// Scans kept to compare with (frames): the newest one the prediction has moved far enough
+  /// from is used, so slow starts are judged over several frames instead of never.
+  int window = 10;
 };
 
 template <class V>
@@ -143,6 +146,7 @@ void visit(V& v, MovingOptions& o) {
   v.field("enabled", o.enabled, "drop points that move with the vehicle");
   v.field("match_distance", o.match_distance, "metres, nearest-point gate", 0.0, 10.0);
   v.field("min_shift_ratio", o.min_shift_ratio, "prediction shift over match_distance", 1.0, 100.0);
+  v.field("window", o.window, "frames kept to compare with", 1.0, 1000.0);
 }
 
 }  // namespace lidar_slam
