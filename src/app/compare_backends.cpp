@@ -62,12 +62,13 @@ std::string report_markdown(const BackendCompareOutcome& out, const CompareReque
 std::string write_combined(const BackendCompareOutcome& out, const CompareRequest& request,
                            const fs::path& dir) {
   const std::string table = drift_table_markdown(out.rows, true);
-  write_text_file((dir / "table.md").string(), table + "\n" + ratio_table_markdown(out.ratios));
-  write_text_file((dir / "table.csv").string(), drift_table_csv(out.rows, true));
-  write_text_file((dir / "table.json").string(), drift_table_json(out.rows, true));
+  write_text_atomically((dir / "table.md").string(),
+                        table + "\n" + ratio_table_markdown(out.ratios));
+  write_text_atomically((dir / "table.csv").string(), drift_table_csv(out.rows, true));
+  write_text_atomically((dir / "table.json").string(), drift_table_json(out.rows, true));
   const std::string sequence = out.backends.front().second.sequence;
   // report.md is the folder's entry point: written last, so it exists only when all else does.
-  write_text_file((dir / "report.md").string(), report_markdown(out, request, sequence));
+  write_text_atomically((dir / "report.md").string(), report_markdown(out, request, sequence));
   return table + "\n" + ratio_table_markdown(out.ratios) + "wrote " + request.out_dir +
          "/{table.md, table.csv, table.json, report.md} and " + request.out_dir +
          "/<backend>/ per back end\n";

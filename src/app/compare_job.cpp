@@ -16,6 +16,7 @@
 #include "lidar_slam/app/task_arena.h"
 #include "lidar_slam/common/atomic_file.h"
 #include "lidar_slam/common/error.h"
+#include "lidar_slam/common/fixed_text.h"
 #include "lidar_slam/eval/reference_export.h"
 #include "lidar_slam/eval/result_json.h"
 
@@ -23,12 +24,6 @@ namespace lidar_slam {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string fixed(double v, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, v);
-  return buffer;
-}
 
 std::string frames_text(const CompareRequest& r) {
   if (r.first_frame == 0 && r.end_frame == std::numeric_limits<std::size_t>::max()) return "all";
@@ -205,13 +200,13 @@ CompareOutcome run_compare(const Config& config, const CompareRequest& request) 
                     baseline ? &*baseline : nullptr, baseline ? out.sequence : std::string());
     write_result_files((dir / nr.method).string(), nr, own, title + " / " + nr.method);
   }
-  write_text_file((dir / "table.md").string(), drift_table_markdown(out.rows, true));
-  write_text_file((dir / "table.csv").string(), drift_table_csv(out.rows, true));
-  write_text_file((dir / "table.json").string(), drift_table_json(out.rows, true));
-  write_text_file((dir / "trajectories.svg").string(), trajectories_svg(named, title));
-  write_text_file((dir / "error_over_distance.svg").string(),
-                  error_over_distance_svg(named, title));
-  write_text_file((dir / "axis_error.svg").string(), axis_error_svg(named, title));
+  write_text_atomically((dir / "table.md").string(), drift_table_markdown(out.rows, true));
+  write_text_atomically((dir / "table.csv").string(), drift_table_csv(out.rows, true));
+  write_text_atomically((dir / "table.json").string(), drift_table_json(out.rows, true));
+  write_text_atomically((dir / "trajectories.svg").string(), trajectories_svg(named, title));
+  write_text_atomically((dir / "error_over_distance.svg").string(),
+                        error_over_distance_svg(named, title));
+  write_text_atomically((dir / "axis_error.svg").string(), axis_error_svg(named, title));
 
   ReportContext ctx;
   ctx.title = title;
@@ -237,11 +232,11 @@ CompareOutcome run_compare(const Config& config, const CompareRequest& request) 
     ctx.files.emplace_back(m + "/result.json", "metrics of " + m + " (per-frame errors in " + m +
                                                    "/errors.csv, the run's files beside them)");
   }
-  write_text_file((dir / "config.yaml").string(), dump_config(config));
+  write_text_atomically((dir / "config.yaml").string(), dump_config(config));
   write_compare_json(dir, request, out, true);
   // report.md is the folder's entry point: written last, so it exists only when all else does.
-  write_text_file((dir / "report.md").string(),
-                  compare_report_markdown(named, out.rows, out.gate, ctx));
+  write_text_atomically((dir / "report.md").string(),
+                        compare_report_markdown(named, out.rows, out.gate, ctx));
   staged.commit();
   if (!request.export_reference.empty()) {
     // Every method ran on the same frames; the first one's matches stand for all.

@@ -8,6 +8,7 @@
 
 #include "lidar_slam/common/atomic_file.h"
 #include "lidar_slam/common/error.h"
+#include "lidar_slam/common/fixed_text.h"
 #include "lidar_slam/eval/drift_table.h"
 #include "lidar_slam/eval/reference_export.h"
 #include "lidar_slam/eval/result_json.h"
@@ -19,12 +20,6 @@ namespace lidar_slam {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string fixed(double v, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, v);
-  return buffer;
-}
 
 std::string vec_text(const Eigen::Vector3d& v) {
   return "(" + fixed(v.x(), 3) + ", " + fixed(v.y(), 3) + ", " + fixed(v.z(), 3) + ") m";
@@ -226,13 +221,13 @@ void write_result_files(const std::string& dir, const NamedResult& result, const
   fs::create_directories(dir, ec);
   if (ec) throw_input_error(dir, -1, "cannot create the output folder: " + ec.message());
   const fs::path d(dir);
-  write_text_file((d / "result.json").string(), result_json_text(result, gate));
-  write_text_file((d / "errors.csv").string(), errors_csv(*result.result));
-  write_text_file((d / "trajectories.svg").string(), trajectories_svg({result}, title));
-  write_text_file((d / "error_over_distance.svg").string(),
-                  error_over_distance_svg({result}, title));
-  write_text_file((d / "error_along_path.svg").string(), error_along_path_svg(result, title));
-  write_text_file((d / "axis_error.svg").string(), axis_error_svg({result}, title));
+  write_text_atomically((d / "result.json").string(), result_json_text(result, gate));
+  write_text_atomically((d / "errors.csv").string(), errors_csv(*result.result));
+  write_text_atomically((d / "trajectories.svg").string(), trajectories_svg({result}, title));
+  write_text_atomically((d / "error_over_distance.svg").string(),
+                        error_over_distance_svg({result}, title));
+  write_text_atomically((d / "error_along_path.svg").string(), error_along_path_svg(result, title));
+  write_text_atomically((d / "axis_error.svg").string(), axis_error_svg({result}, title));
 }
 
 EvalOutcome run_eval(const Config& config, const EvalRequest& request) {
@@ -277,7 +272,7 @@ EvalOutcome run_eval(const Config& config, const EvalRequest& request) {
     const NamedResult named{request.method, &out.result, {}};
     const std::string title = "eval: " + fs::path(request.trajectory).filename().string();
     write_result_files(dir, named, out.gate, title);
-    write_text_file((fs::path(dir) / "config.yaml").string(), dump_config(config));
+    write_text_atomically((fs::path(dir) / "config.yaml").string(), dump_config(config));
     ReportContext ctx;
     ctx.title = title;
     ctx.command_line = request.command_line;
@@ -296,8 +291,8 @@ EvalOutcome run_eval(const Config& config, const EvalRequest& request) {
                  {"error_over_distance.svg", "position error over distance"},
                  {"error_along_path.svg", "top view, the trajectory coloured by its error"},
                  {"axis_error.svg", "x, y and z error over distance"}};
-    write_text_file((fs::path(dir) / "report.md").string(),
-                    eval_report_markdown(named, out.gate, ctx));
+    write_text_atomically((fs::path(dir) / "report.md").string(),
+                          eval_report_markdown(named, out.gate, ctx));
     staged.commit();
     summary << "wrote " << request.out_dir << "/{result.json, errors.csv, report.md, "
             << "trajectories.svg, error_along_path.svg, error_over_distance.svg, axis_error.svg, "

@@ -9,6 +9,7 @@
 
 #include "lidar_slam/common/atomic_file.h"
 #include "lidar_slam/common/error.h"
+#include "lidar_slam/common/stopwatch.h"
 #include "lidar_slam/frontend/ground_extractor.h"
 #include "lidar_slam/frontend/range_image.h"
 #include "lidar_slam/frontend/sensor_model.h"
@@ -21,11 +22,6 @@ namespace lidar_slam {
 namespace {
 
 namespace fs = std::filesystem;
-
-/// Whole or absent, never a .part left behind (common/atomic_file.h).
-void write_file(const fs::path& path, const std::string& bytes) {
-  write_text_atomically(path.string(), bytes);
-}
 
 /// The labels of one frame, checked against its points. Readers drop NaN and origin points,
 /// after which per-point labels can no longer be matched: that is an input error.
@@ -101,7 +97,7 @@ GroundSummary run_ground_job(const Config& configured, const GroundRequest& requ
   // Written beside --out and swapped in when whole (common/atomic_file.h).
   StagedFolder staged(request.out_dir, request.force, "table.json", UnfinishedFolder::kDiscard);
   const fs::path out_dir(staged.dir());
-  write_file(out_dir / "config.yaml", dump_config(config));
+  write_text_atomically((out_dir / "config.yaml").string(), dump_config(config));
 
   for (std::size_t i = first; i < end; ++i) {
     const Scan scan = source.read(i);
@@ -113,9 +109,7 @@ GroundSummary run_ground_job(const Config& configured, const GroundRequest& requ
       const auto start = std::chrono::steady_clock::now();
       const GroundLabels ground = extractor->extract(image);
       FrameGroundScore score;
-      score.milliseconds =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-              .count();
+      score.milliseconds = ms_since(start);
       score.frame = i;
       score.method = extractor->name();
       score.labelled = summary.labelled;
@@ -126,10 +120,12 @@ GroundSummary run_ground_job(const Config& configured, const GroundRequest& requ
         const std::vector<CellClass> classes = classify_cells(image, ground, labels);
         const std::string ply = "ground_" + score.method + ".ply";
         const std::string png = "range_image_" + score.method + ".png";
-        write_file(out_dir / ply,
-                   ground_ply(image, classes, {static_cast<std::uint32_t>(i), score.method}));
+        write_text_atomically(
+            (out_dir / ply).string(),
+            ground_ply(image, classes, {static_cast<std::uint32_t>(i), score.method}));
         // Tall enough rows that a 16-beam image is still readable.
-        write_file(out_dir / png, range_image_png(image, classes, std::max(2, 256 / image.rows)));
+        write_text_atomically((out_dir / png).string(),
+                              range_image_png(image, classes, std::max(2, 256 / image.rows)));
         summary.files.push_back(ply);
         summary.files.push_back(png);
       }
@@ -138,11 +134,12 @@ GroundSummary run_ground_job(const Config& configured, const GroundRequest& requ
   }
 
   summary.methods = summarize_ground(summary.frames);
-  write_file(out_dir / "table.csv", ground_table_csv(summary.methods));
-  write_file(out_dir / "table.json", ground_table_json(summary.methods, summary.frames));
-  write_file(out_dir / "frames.csv", ground_frames_csv(summary.frames));
+  write_text_atomically((out_dir / "table.csv").string(), ground_table_csv(summary.methods));
+  write_text_atomically((out_dir / "table.json").string(),
+                        ground_table_json(summary.methods, summary.frames));
+  write_text_atomically((out_dir / "frames.csv").string(), ground_frames_csv(summary.frames));
   // table.md is what a reader opens first: written last, it exists only when all else does.
-  write_file(out_dir / "table.md", ground_table_markdown(summary.methods));
+  write_text_atomically((out_dir / "table.md").string(), ground_table_markdown(summary.methods));
   staged.commit();
   for (const char* name : {"table.md", "table.csv", "table.json", "frames.csv"}) {
     summary.files.push_back(name);

@@ -17,6 +17,7 @@
 #include "lidar_slam/backend/track_health.h"
 #include "lidar_slam/common/atomic_file.h"
 #include "lidar_slam/common/error.h"
+#include "lidar_slam/common/stopwatch.h"
 #include "lidar_slam/frontend/front_end.h"
 #include "lidar_slam/frontend/sensor_model.h"
 #include "lidar_slam/io/frame_source.h"
@@ -47,16 +48,6 @@ double peak_rss_mb() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux reports kilobytes
-}
-
-/// Every results file goes through write_file_atomically (common/atomic_file.h): whole under its
-/// final name or absent, and no .part left behind when a write fails.
-void write_atomically(const fs::path& path, const std::function<void(const std::string&)>& write) {
-  write_file_atomically(path.string(), write);
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  write_text_atomically(path.string(), text);
 }
 
 double path_length(const Trajectory& t) {
@@ -233,20 +224,21 @@ void mark_incomplete(const fs::path& dir, const RunRequest& request, const Frame
   started.complete = false;
   RunState nothing_yet;
   nothing_yet.sensor = sensor;
-  write_text(dir / "run.json",
-             run_json(request, source, nothing_yet, pipeline, started, first, end).dump(2) + "\n");
+  write_text_atomically(
+      (dir / "run.json").string(),
+      run_json(request, source, nothing_yet, pipeline, started, first, end).dump(2) + "\n");
 }
 
 void write_outputs(const fs::path& dir, const Config& config, const RunRequest& request,
                    const FrameSource& source, const RunState& state, const SlamPipeline& pipeline,
                    const RunSummary& summary, std::size_t first, std::size_t end) {
-  write_atomically(dir / "trajectory.tum",
-                   [&](const std::string& p) { write_tum(p, state.trajectory); });
-  write_atomically(dir / "trajectory.kitti",
-                   [&](const std::string& p) { write_kitti_poses(p, state.trajectory); });
-  write_atomically(dir / "times.txt",
-                   [&](const std::string& p) { write_times(p, state.trajectory); });
-  write_text(dir / "config.yaml", dump_config(config));
+  write_file_atomically((dir / "trajectory.tum").string(),
+                        [&](const std::string& p) { write_tum(p, state.trajectory); });
+  write_file_atomically((dir / "trajectory.kitti").string(),
+                        [&](const std::string& p) { write_kitti_poses(p, state.trajectory); });
+  write_file_atomically((dir / "times.txt").string(),
+                        [&](const std::string& p) { write_times(p, state.trajectory); });
+  write_text_atomically((dir / "config.yaml").string(), dump_config(config));
   if (request.save_map) {
     std::vector<Point> points;
     for (const Eigen::Vector3f& p : pipeline.map().whole_map(config.mapping.surf_leaf)) {
@@ -256,10 +248,12 @@ void write_outputs(const fs::path& dir, const Config& config, const RunRequest& 
       q.z = p.z();
       points.push_back(q);
     }
-    write_atomically(dir / "map.pcd", [&](const std::string& p) { write_pcd(p, points); });
+    write_file_atomically((dir / "map.pcd").string(),
+                          [&](const std::string& p) { write_pcd(p, points); });
   }
-  write_text(dir / "run.json",
-             run_json(request, source, state, pipeline, summary, first, end).dump(2) + "\n");
+  write_text_atomically(
+      (dir / "run.json").string(),
+      run_json(request, source, state, pipeline, summary, first, end).dump(2) + "\n");
 }
 
 /// A finished (or stopped) run's figures, `seconds` of wall time over frames [first, end).

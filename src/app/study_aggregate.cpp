@@ -10,7 +10,9 @@
 #include <sstream>
 
 #include "lidar_slam/app/eval_job.h"
+#include "lidar_slam/common/atomic_file.h"
 #include "lidar_slam/common/error.h"
+#include "lidar_slam/common/fixed_text.h"
 #include "lidar_slam/eval/drift_table.h"
 #include "lidar_slam/io/trajectory_io.h"
 #include "lidar_slam/report/drift_report.h"
@@ -20,13 +22,6 @@ namespace lidar_slam {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string fixed(double v, int digits) {
-  if (!std::isfinite(v)) return "n/a";
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, v);
-  return buffer;
-}
 
 /// "lego" without a grid, "lego [mapping.keyframe_distance=0.3]" with one.
 std::string row_label(const StudyCell& c) {
@@ -80,12 +75,12 @@ void write_sequence(const SequenceResults& s, const fs::path& out) {
   for (const Scored& r : s.scored) named.push_back({r.label, &r.result, {}});
   const std::string title = "study: " + s.name;
   // Without the wall-clock column: the cells' rates depend on the machine's load.
-  write_text_file((dir / "table.md").string(), drift_table_markdown(s.rows, false));
-  write_text_file((dir / "table.csv").string(), drift_table_csv(s.rows, false));
-  write_text_file((dir / "table.json").string(), drift_table_json(s.rows, false));
-  write_text_file((dir / "trajectories.svg").string(), trajectories_svg(named, title));
-  write_text_file((dir / "error_over_distance.svg").string(),
-                  error_over_distance_svg(named, title));
+  write_text_atomically((dir / "table.md").string(), drift_table_markdown(s.rows, false));
+  write_text_atomically((dir / "table.csv").string(), drift_table_csv(s.rows, false));
+  write_text_atomically((dir / "table.json").string(), drift_table_json(s.rows, false));
+  write_text_atomically((dir / "trajectories.svg").string(), trajectories_svg(named, title));
+  write_text_atomically((dir / "error_over_distance.svg").string(),
+                        error_over_distance_svg(named, title));
 }
 
 /// Drift % of one label over the sequences, with its wins.
@@ -228,11 +223,11 @@ std::string aggregate_study(const StudyManifest& manifest, const std::string& ce
   for (const SequenceResults& s : seqs) write_sequence(s, out);
   const auto sums = summarise(seqs);
   const std::string summary_md = summary_markdown(sums, seqs.size());
-  write_text_file((out / "summary.md").string(), summary_md);
-  write_text_file((out / "summary.csv").string(), summary_csv(sums, seqs.size()));
-  write_text_file((out / "drift_by_sequence.svg").string(), drift_plot(seqs));
+  write_text_atomically((out / "summary.md").string(), summary_md);
+  write_text_atomically((out / "summary.csv").string(), summary_csv(sums, seqs.size()));
+  write_text_atomically((out / "drift_by_sequence.svg").string(), drift_plot(seqs));
   // report.md last: the folder's entry point exists only when everything else does.
-  write_text_file((out / "report.md").string(), report_markdown(manifest, seqs, summary_md));
+  write_text_atomically((out / "report.md").string(), report_markdown(manifest, seqs, summary_md));
   return "study aggregate: " + std::to_string(plan.cells.size()) + " cells over " +
          std::to_string(seqs.size()) + " sequences\n" + summary_md + "wrote " + out_dir +
          "/{report.md, summary.md, summary.csv, drift_by_sequence.svg, <sequence>/table.md, "

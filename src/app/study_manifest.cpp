@@ -13,6 +13,7 @@
 #include "lidar_slam/config/backend_preset.h"
 #include "lidar_slam/config/config.h"
 #include "lidar_slam/config/yaml_reader.h"
+#include "lidar_slam/config/yaml_text.h"
 
 namespace lidar_slam {
 namespace {
@@ -37,15 +38,7 @@ std::string resolve(const fs::path& base, const std::string& p) {
 }
 
 YAML::Node read_yaml(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw_input_error(path, -1, "cannot open the manifest");
-  std::ostringstream text;
-  text << in.rdbuf();
-  try {
-    return YAML::Load(text.str());
-  } catch (const YAML::ParserException& e) {
-    throw_input_error(path, e.mark.line + 1, "YAML syntax error: " + e.msg);
-  }
+  return yaml::parse_document(yaml::read_file_text(path, "the manifest"), path);
 }
 
 std::vector<std::string> split(const std::string& text, char sep) {

@@ -15,31 +15,15 @@
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/config/backend_preset.h"
 #include "lidar_slam/config/yaml_reader.h"
+#include "lidar_slam/config/yaml_text.h"
 
 namespace lidar_slam {
 namespace {
 
 using yaml::KeyLines;
 using yaml::line_of;
+using yaml::number_text;
 using yaml::YamlReader;
-
-std::string format_number(double value) {
-  char buffer[64];
-  auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  std::string text(buffer, ptr);
-  // Keep numbers recognisable as floats so a reader sees 1.0, not 1.
-  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
-  return text;
-}
-
-std::string quote(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
 
 /// Per preset key ("mapping.ground_weight"), how the resolved config shows it: filled by the
 /// preset (written commented out, so that a changed `backend:` fills it again) or given.
@@ -96,11 +80,11 @@ class YamlWriter {
   }
   static std::string render(bool v) { return v ? "true" : "false"; }
   static std::string render(int v) { return std::to_string(v); }
-  static std::string render(double v) { return format_number(v); }
-  static std::string render(const std::string& v) { return quote(v); }
+  static std::string render(double v) { return number_text(v); }
+  static std::string render(const std::string& v) { return yaml::quoted(v); }
   static std::string render(const std::vector<double>& v) {
     std::string s = "[";
-    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + format_number(v[i]);
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + number_text(v[i]);
     return s + "]";
   }
 
@@ -216,12 +200,7 @@ void validate_config_at(const Config& c, const std::string& name, const KeyLines
 void validate_config(const Config& c, const std::string& name) { validate_config_at(c, name, {}); }
 
 Config parse_config(const std::string& yaml_text, const std::string& name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    throw_input_error(name, e.mark.line + 1, "YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = yaml::parse_document(yaml_text, name);
   Config config;
   if (root && !root.IsNull()) {
     if (!root.IsMap()) throw_input_error(name, line_of(root), "a config must be a map of sections");
@@ -240,11 +219,7 @@ Config parse_config(const std::string& yaml_text, const std::string& name) {
 }
 
 Config load_config(const std::string& path) {
-  std::ifstream in(path, std::ios::in | std::ios::binary);
-  if (!in) throw_input_error(path, -1, "cannot open config file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_config(text.str(), path);
+  return parse_config(yaml::read_file_text(path, "config file"), path);
 }
 
 std::string dump_config(const Config& config) {

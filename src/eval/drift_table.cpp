@@ -4,14 +4,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "lidar_slam/common/fixed_text.h"
+
 namespace lidar_slam {
 namespace {
-
-std::string fixed(double value, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
-  return buffer;
-}
 
 std::string hz_text(double hz) { return hz >= 0.0 ? fixed(hz, 1) : "-"; }
 

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "lidar_slam/common/error.h"
+#include "lidar_slam/config/yaml_text.h"
 
 namespace lidar_slam {
 namespace {
@@ -50,12 +51,7 @@ double default_tolerance_pct(double drift_pct) {
 }
 
 Baseline parse_baseline(const std::string& yaml_text, const std::string& name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    throw_input_error(name, e.mark.line + 1, "YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = yaml::parse_document(yaml_text, name);
   if (!root.IsMap() || !root["sequences"] || !root["sequences"].IsMap()) {
     throw_input_error(name, 1, "a baseline must have a 'sequences' map");
   }
@@ -100,11 +96,7 @@ Baseline parse_baseline(const std::string& yaml_text, const std::string& name) {
 }
 
 Baseline load_baseline(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw_input_error(path, -1, "cannot open baseline file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_baseline(text.str(), path);
+  return parse_baseline(yaml::read_file_text(path, "baseline file"), path);
 }
 
 bool GateResult::passed() const {

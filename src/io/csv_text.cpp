@@ -109,12 +109,4 @@ std::string format(const char* pattern, ...) {
   return out;
 }
 
-void write_text_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw_input_error(path, -1, "cannot open for writing");
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  out.flush();
-  if (!out) throw_input_error(path, -1, "write failed");
-}
-
 }  // namespace lidar_slam::csv_text

@@ -36,7 +36,4 @@ std::string format_exact(double value);
 /// printf-style formatting into a std::string.
 std::string format(const char* pattern, ...) __attribute__((format(printf, 1, 2)));
 
-/// Writes `text` to `path` in one go; throws an input Error when the file cannot be written.
-void write_text_file(const std::string& path, const std::string& text);
-
 }  // namespace lidar_slam::csv_text

@@ -6,19 +6,13 @@
 #include <fstream>
 #include <optional>
 
+#include "csv_text.h"
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/io/time_parse.h"
 
 namespace lidar_slam::detail {
 
 namespace {
-
-std::string trimmed(const std::string& raw) {
-  const std::size_t first = raw.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos) return {};
-  const std::size_t last = raw.find_last_not_of(" \t\r\n");
-  return raw.substr(first, last - first + 1);
-}
 
 std::optional<double> parse_seconds(const std::string& text) {
   char* end = nullptr;
@@ -70,7 +64,7 @@ FrameTimes read_frame_times(const std::string& path) {
   std::int64_t line_number = 0;
   for (std::string line; std::getline(in, line);) {
     ++line_number;
-    const std::string text = trimmed(line);
+    const std::string text(csv_text::trim(line));
     if (text.empty()) continue;
     const ParsedLine parsed = parse_line(text, path, line_number);
     if (!times.stamps.empty() && parsed.date_time != times.date_time) {

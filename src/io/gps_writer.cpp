@@ -5,6 +5,7 @@
 #include <string>
 
 #include "csv_text.h"
+#include "lidar_slam/common/atomic_file.h"
 #include "lidar_slam/io/nmea_sentence.h"
 
 namespace lidar_slam {
@@ -111,7 +112,7 @@ std::string nmea_epoch(const GpsFix& fix) {
 void write_nmea(const std::string& path, const std::vector<GpsFix>& fixes) {
   std::string text;
   for (const GpsFix& fix : fixes) text += nmea_epoch(fix);
-  csv_text::write_text_file(path, text);
+  write_text_atomically(path, text);
 }
 
 void write_gps_csv(const std::string& path, const std::vector<GpsFix>& fixes) {
@@ -122,7 +123,7 @@ void write_gps_csv(const std::string& path, const std::vector<GpsFix>& fixes) {
     text += csv_text::format("%.9f,%.10f,%.10f,%.4f,%d,%s\n", fix.stamp, fix.lat_deg, fix.lon_deg,
                              fix.alt_m, static_cast<int>(fix.fix), accuracy.c_str());
   }
-  csv_text::write_text_file(path, text);
+  write_text_atomically(path, text);
 }
 
 }  // namespace lidar_slam

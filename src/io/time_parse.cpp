@@ -2,6 +2,8 @@
 
 #include <cctype>
 
+#include "csv_text.h"
+
 namespace lidar_slam {
 
 std::int64_t days_from_civil(int year, int month, int day) {
@@ -35,13 +37,6 @@ int days_in_month(int year, int month) {
   return month == 2 && is_leap_year(year) ? 29 : kDays[month - 1];
 }
 
-std::string trimmed(const std::string& raw) {
-  const std::size_t first = raw.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos) return {};
-  const std::size_t last = raw.find_last_not_of(" \t\r\n");
-  return raw.substr(first, last - first + 1);
-}
-
 // The fraction is summed as an integer and divided once, so nanosecond digits keep their
 // value instead of collecting one rounding error per digit. Digits beyond 18 are below
 // double resolution and would overflow the integer, so they are checked but not summed.
@@ -62,7 +57,7 @@ std::optional<double> parse_fraction(const std::string& digits) {
 }  // namespace
 
 std::optional<double> parse_datetime_seconds(const std::string& raw) {
-  const std::string s = trimmed(raw);
+  const std::string s(csv_text::trim(raw));
   int year, month, day, hour, minute, second;
   if (s.size() < 19 || s[4] != '-' || s[7] != '-' || (s[10] != ' ' && s[10] != 'T') ||
       s[13] != ':' || s[16] != ':') {

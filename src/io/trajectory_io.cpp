@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "csv_text.h"
+#include "lidar_slam/common/atomic_file.h"
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/io/time_parse.h"
 #include "trajectory_rotation.h"
@@ -157,7 +158,7 @@ std::string tum_text(const Trajectory& trajectory) {
 }
 
 void write_tum(const std::string& path, const Trajectory& trajectory) {
-  csv_text::write_text_file(path, tum_text(trajectory));
+  write_text_atomically(path, tum_text(trajectory));
 }
 
 Trajectory read_kitti_poses(const std::string& path, const std::string& times_path, double period) {
@@ -217,13 +218,13 @@ void write_kitti_poses(const std::string& path, const Trajectory& trajectory) {
     }
     text += '\n';
   }
-  csv_text::write_text_file(path, text);
+  write_text_atomically(path, text);
 }
 
 void write_times(const std::string& path, const Trajectory& trajectory) {
   std::string text;
   for (const StampedPose& p : trajectory) text += csv_text::format("%.9f\n", p.stamp);
-  csv_text::write_text_file(path, text);
+  write_text_atomically(path, text);
 }
 
 Trajectory read_trajectory(const std::string& path, const std::string& times_path) {

@@ -5,16 +5,11 @@
 
 #include "lidar_slam/common/atomic_file.h"
 #include "lidar_slam/common/error.h"
+#include "lidar_slam/common/fixed_text.h"
 #include "lidar_slam/report/svg_plot.h"
 
 namespace lidar_slam {
 namespace {
-
-std::string fixed(double v, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, v);
-  return buffer;
-}
 
 void metrics_section(std::ostringstream& out, const EvalResult& r) {
   out << "| metric | value |\n|---|---:|\n"
@@ -245,10 +240,6 @@ std::string compare_report_markdown(const std::vector<NamedResult>& results,
   }
   context_section(out, context);
   return out.str();
-}
-
-void write_text_file(const std::string& path, const std::string& text) {
-  write_text_atomically(path, text);
 }
 
 }  // namespace lidar_slam

@@ -7,16 +7,10 @@
 #include <cstdio>
 #include <sstream>
 
+#include "lidar_slam/common/fixed_text.h"
+
 namespace lidar_slam {
 namespace {
-
-/// Fixed-precision text so tables are byte-identical between runs; NaN shows as "n/a".
-std::string fixed(double value, int decimals) {
-  if (!std::isfinite(value)) return "n/a";
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, value);
-  return buffer;
-}
 
 /// JSON has no NaN: undefined values are null.
 nlohmann::json number(double value) {

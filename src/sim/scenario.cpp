@@ -12,6 +12,7 @@
 
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/config/yaml_reader.h"
+#include "lidar_slam/config/yaml_text.h"
 #include "lidar_slam/io/time_parse.h"
 
 namespace lidar_slam::sim {
@@ -20,25 +21,10 @@ namespace {
 using yaml::line_of;
 using Reader = yaml::YamlReader;
 
-std::string render_number(double value) {
-  char buffer[64];
-  auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  std::string text(buffer, ptr);
-  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
-  return text;
-}
-
 std::string render(bool v) { return v ? "true" : "false"; }
 std::string render(int v) { return std::to_string(v); }
-std::string render(double v) { return render_number(v); }
-std::string render(const std::string& v) {
-  std::string out = "\"";
-  for (char c : v) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
+std::string render(double v) { return yaml::number_text(v); }
+std::string render(const std::string& v) { return yaml::quoted(v); }
 
 /// Writes a struct as block YAML in visit order; list items start with "- ".
 class Writer {
@@ -231,12 +217,7 @@ void check_road_users(const Scenario& s, const YAML::Node& root, const std::stri
 }  // namespace
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    throw_input_error(name, e.mark.line + 1, "YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = yaml::parse_document(yaml_text, name);
   Scenario scenario;
   if (!root || root.IsNull() || !root.IsMap()) {
     throw_input_error(name, root ? line_of(root) : 1, "a scenario must be a map of sections");
@@ -251,11 +232,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& name) {
 }
 
 Scenario load_scenario(const std::string& path) {
-  std::ifstream in(path, std::ios::in | std::ios::binary);
-  if (!in) throw_input_error(path, -1, "cannot open scenario file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), path);
+  return parse_scenario(yaml::read_file_text(path, "scenario file"), path);
 }
 
 std::string dump_scenario(const Scenario& scenario) {

@@ -16,13 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::out | std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) throw_input_error(path.string(), -1, "cannot write file");
-}
-
 std::string frame_name(int k, const char* extension) {
   char name[32];
   std::snprintf(name, sizeof(name), "%06d%s", k, extension);
@@ -77,10 +70,10 @@ SimulateSummary simulate_sequence(const Scenario& input, const SimulateOptions& 
   write_nmea((partial / "gps.nmea").string(), fixes);
   write_gps_csv((partial / "gps.csv").string(), fixes);
   summary.gps_fixes = fixes.size();
-  write_text(partial / "config.yaml", dump_config(sim.run_config()));
+  write_text_atomically((partial / "config.yaml").string(), dump_config(sim.run_config()));
   scenario.frames = frames;
   // scenario.yaml last: its presence marks a finished sequence.
-  write_text(partial / "scenario.yaml", dump_scenario(scenario));
+  write_text_atomically((partial / "scenario.yaml").string(), dump_scenario(scenario));
 
   staged.commit();
 

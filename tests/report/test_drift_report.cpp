@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "lidar_slam/common/atomic_file.h"
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/eval/drift_table.h"
 
@@ -87,10 +88,10 @@ TEST(DriftReport, CompareReportSaysEachRunsNoteUnderTheErrorPlot) {
 }
 
 TEST(DriftReport, UnwritablePathIsAnInputError) {
-  EXPECT_THROW(write_text_file("/nonexistent-dir/x.md", "x"), Error);
+  EXPECT_THROW(write_text_atomically("/nonexistent-dir/x.md", "x"), Error);
   const std::string path =
       ::testing::TempDir() + "/drift_report_test_" + std::to_string(::getpid()) + ".txt";
-  write_text_file(path, "abc\n");
+  write_text_atomically(path, "abc\n");
   std::ifstream in(path);
   std::string text;
   std::getline(in, text);

@@ -52,8 +52,4 @@ std::string compare_report_markdown(const std::vector<NamedResult>& results,
                                     const std::vector<DriftRow>& rows, const GateResult& gate,
                                     const ReportContext& context);
 
-/// Writes `text` to `path` through path.part (write_text_atomically): the file is whole or
-/// absent, and a failed write throws an input Error naming the path and leaves no .part.
-void write_text_file(const std::string& path, const std::string& text);
-
 }  // namespace lidar_slam
