@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "integration/cli_process.h"
 #include "lidar_slam/common/nearest_word.h"
 #include "lidar_slam/common/shell_quote.h"
 #include "lidar_slam/config/eval_options.h"
@@ -45,8 +46,7 @@ Streams run_shell(const std::string& command) {
   fs::create_directories(dir);
   const std::string cmd = "env -u CI -u LIDAR_SLAM_PROGRESS " + command + " > " +
                           (dir / "stdout").string() + " 2> " + (dir / "stderr").string();
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "stdout"),
+  return {lidar_slam::testing::shell_exit_code(cmd.c_str()), slurp(dir / "stdout"),
           slurp(dir / "stderr")};
 }
 

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "app/process_scratch.h"
+#include "integration/cli_process.h"
 
 namespace lidar_slam {
 namespace {
@@ -22,8 +23,7 @@ namespace fs = std::filesystem;
 int cli(const std::string& args, const fs::path& log) {
   const std::string cmd =
       std::string(LIDAR_SLAM_BINARY) + " " + args + " > " + log.string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return lidar_slam::testing::shell_exit_code(cmd.c_str());
 }
 
 std::string slurp(const fs::path& path) {

@@ -14,6 +14,8 @@
 
 #include "lidar_slam/io/trajectory_io.h"
 
+#include "integration/cli_process.h"
+
 namespace lidar_slam {
 namespace {
 
@@ -27,9 +29,8 @@ struct CliRun {
 CliRun run(const std::string& args, const fs::path& log) {
   const std::string cmd =
       std::string(LIDAR_SLAM_BINARY) + " " + args + " > " + log.string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
   CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.code = lidar_slam::testing::shell_exit_code(cmd.c_str());
   std::ifstream in(log);
   std::stringstream text;
   text << in.rdbuf();

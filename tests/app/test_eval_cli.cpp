@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "integration/cli_process.h"
 #include "lidar_slam/eval/reference.h"
 #include "lidar_slam/io/gps_log.h"
 #include "lidar_slam/io/kitti_calib.h"
@@ -29,9 +30,8 @@ CliRun run(const std::string& args) {
   const std::string log =
       ::testing::TempDir() + "/eval_cli_output_" + std::to_string(::getpid()) + ".txt";
   const std::string cmd = std::string(LIDAR_SLAM_BINARY) + " " + args + " > " + log + " 2>&1";
-  const int status = std::system(cmd.c_str());
   CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.code = lidar_slam::testing::shell_exit_code(cmd.c_str());
   std::ifstream in(log);
   std::stringstream text;
   text << in.rdbuf();

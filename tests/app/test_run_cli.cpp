@@ -15,6 +15,7 @@
 #include <string>
 #include <thread>
 
+#include "integration/cli_process.h"
 #include "lidar_slam/io/trajectory_io.h"
 #include "process_scratch.h"
 
@@ -36,8 +37,7 @@ fs::path scratch(const std::string& name) {
 int run(const std::string& args) {
   const std::string cmd = std::string(LIDAR_SLAM_BINARY) + " run --quiet --config " + kConfig +
                           " --input " + kDrive + " " + args + " 2>/dev/null";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return lidar_slam::testing::shell_exit_code(cmd.c_str());
 }
 
 std::string slurp(const fs::path& p) {

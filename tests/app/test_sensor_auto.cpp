@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "integration/cli_process.h"
 #include "process_scratch.h"
 
 namespace {
@@ -34,9 +35,8 @@ Outcome cli(const std::string& args) {
   const fs::path err = work_dir() / "stderr.txt";
   const std::string cmd =
       std::string(LIDAR_SLAM_BINARY) + " " + args + " > /dev/null 2> " + err.string();
-  const int status = std::system(cmd.c_str());
   Outcome out;
-  out.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  out.code = lidar_slam::testing::shell_exit_code(cmd.c_str());
   std::ifstream in(err);
   out.stderr_text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   return out;

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "integration/cli_process.h"
 #include "process_scratch.h"
 
 namespace {
@@ -25,8 +26,7 @@ const lidar_slam::testing::ProcessScratch process_scratch("lidar_slam_test_sim_d
 const fs::path& work_dir() { return process_scratch.root(); }
 
 int shell(const std::string& cmd) {
-  const int status = std::system((cmd + " > /dev/null 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return lidar_slam::testing::shell_exit_code((cmd + " > /dev/null 2>&1").c_str());
 }
 
 fs::path simulate(const std::string& scenario, int frames) {

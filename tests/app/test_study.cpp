@@ -63,10 +63,7 @@ fs::path short_manifest() {
   return out;
 }
 
-int shell(const std::string& cmd) {
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int shell(const std::string& cmd) { return lidar_slam::testing::shell_exit_code(cmd.c_str()); }
 
 std::string read_file(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

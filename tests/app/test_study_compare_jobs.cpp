@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "app/process_scratch.h"
+#include "integration/cli_process.h"
 
 namespace lidar_slam {
 namespace {
@@ -31,8 +32,7 @@ int compare(const fs::path& out, int jobs) {
                           kDrive.string() + " --gps " + (kDrive / "oxts").string() +
                           " --reference ins --frames 0:10 --quiet --jobs " + std::to_string(jobs) +
                           " --out " + out.string() + " > " + out.string() + ".log 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return lidar_slam::testing::shell_exit_code(cmd.c_str());
 }
 
 /// report.md without its command line, which names --out and --jobs.

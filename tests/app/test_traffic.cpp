@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "integration/cli_process.h"
 #include "process_scratch.h"
 
 namespace {
@@ -26,8 +27,7 @@ const lidar_slam::testing::ProcessScratch scratch("lidar_slam_test_traffic_");
 constexpr int kFrames = 180;
 
 int shell(const std::string& cmd) {
-  const int status = std::system((cmd + " > /dev/null 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return lidar_slam::testing::shell_exit_code((cmd + " > /dev/null 2>&1").c_str());
 }
 
 const fs::path& sequence() {

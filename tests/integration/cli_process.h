@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <functional>
 #include <string>
 #include <vector>
@@ -131,6 +132,14 @@ inline CliOutcome run_to_end(const std::vector<std::string>& args, double timeou
   outcome.code = child.wait(timeout_s);
   outcome.err = child.stderr_text();
   return outcome;
+}
+
+/// Runs `command` through the shell and returns its exit code, or -1 when it did not exit
+/// (killed by a signal). For command lines with redirections and pipes; run_to_end runs the
+/// CLI itself and reads its stderr.
+inline int shell_exit_code(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 /// Frames done according to the last progress bar update ("[###...] 12/154"), or 0.

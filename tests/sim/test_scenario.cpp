@@ -14,19 +14,6 @@ const char* kMinimal =
     "    - {x: 0.0, y: 0.0}\n"
     "    - {x: 10.0, y: 0.0}\n";
 
-/// The input error thrown by parsing `text`, as (line, message).
-std::pair<std::int64_t, std::string> parse_error(const std::string& text) {
-  try {
-    parse_scenario(text, "bad.yaml");
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::kInput);
-    EXPECT_EQ(e.where().file, "bad.yaml");
-    return {e.where().line, e.message()};
-  }
-  ADD_FAILURE() << "no error for:\n" << text;
-  return {0, ""};
-}
-
 TEST(Scenario, SampleScenariosLoad) {
   for (const char* name : {"demo", "campus_slopes", "indoor_corridor", "offroad_atv",
                            "urban_traffic", "urban_traffic_vlp16", "highway_alongside"}) {
@@ -45,7 +32,7 @@ TEST(Scenario, MinimalKeepsDefaults) {
 }
 
 TEST(Scenario, UnknownTopLevelKeyNamesFileAndLine) {
-  const auto [line, message] = parse_error(std::string(kMinimal) + "colour: red\n");
+  const auto [line, message] = test::parse_error(std::string(kMinimal) + "colour: red\n");
   EXPECT_EQ(line, 6);
   EXPECT_NE(message.find("unknown key 'colour'"), std::string::npos) << message;
 }
@@ -56,48 +43,48 @@ TEST(Scenario, UnknownKeyInsideListItemNamesItsPath) {
       "  waypoints:\n"
       "    - {x: 0.0, y: 0.0}\n"
       "    - {x: 10.0, y: 0.0, z: 3.0}\n";
-  const auto [line, message] = parse_error(text);
+  const auto [line, message] = test::parse_error(text);
   EXPECT_EQ(line, 4);
   EXPECT_NE(message.find("path.waypoints[1].z"), std::string::npos) << message;
 }
 
 TEST(Scenario, WrongTypeAndRangeAndChoiceAreErrors) {
-  auto [l1, m1] = parse_error(std::string(kMinimal) + "sensor: {noise_sigma: loud}\n");
+  auto [l1, m1] = test::parse_error(std::string(kMinimal) + "sensor: {noise_sigma: loud}\n");
   EXPECT_EQ(l1, 6);
   EXPECT_NE(m1.find("must be a number"), std::string::npos) << m1;
-  auto [l2, m2] = parse_error(std::string(kMinimal) + "sensor:\n  dropout: 1.5\n");
+  auto [l2, m2] = test::parse_error(std::string(kMinimal) + "sensor:\n  dropout: 1.5\n");
   EXPECT_EQ(l2, 7);
   EXPECT_NE(m2.find("out of range"), std::string::npos) << m2;
-  auto [l3, m3] = parse_error(std::string(kMinimal) + "sensor:\n  model: vlp32\n");
+  auto [l3, m3] = test::parse_error(std::string(kMinimal) + "sensor:\n  model: vlp32\n");
   EXPECT_EQ(l3, 7);
   EXPECT_NE(m3.find("vlp16 | hdl32e | hdl64e"), std::string::npos) << m3;
-  auto [l4, m4] = parse_error(std::string(kMinimal) + "frames: 2.5\n");
+  auto [l4, m4] = test::parse_error(std::string(kMinimal) + "frames: 2.5\n");
   EXPECT_EQ(l4, 6);
   EXPECT_NE(m4.find("an integer"), std::string::npos) << m4;
 }
 
 TEST(Scenario, CrossFieldChecks) {
-  EXPECT_NE(
-      parse_error("path:\n  waypoints:\n    - {x: 0.0, y: 0.0}\n").second.find("at least two"),
-      std::string::npos);
-  EXPECT_NE(
-      parse_error(std::string(kMinimal) + "start_time: yesterday\n").second.find("start_time"),
-      std::string::npos);
-  EXPECT_NE(parse_error("path:\n  waypoints: [{x: 1.0, y: 2.0}, {x: 1.0, y: 2.0}]\n")
+  EXPECT_NE(test::parse_error("path:\n  waypoints:\n    - {x: 0.0, y: 0.0}\n")
+                .second.find("at least two"),
+            std::string::npos);
+  EXPECT_NE(test::parse_error(std::string(kMinimal) + "start_time: yesterday\n")
+                .second.find("start_time"),
+            std::string::npos);
+  EXPECT_NE(test::parse_error("path:\n  waypoints: [{x: 1.0, y: 2.0}, {x: 1.0, y: 2.0}]\n")
                 .second.find("repeats the previous point"),
             std::string::npos);
-  EXPECT_NE(
-      parse_error(std::string(kMinimal) + "terrain:\n  cell: 0.05\n  waves: [{amplitude: 1.0}]\n")
-          .second.find("raise terrain.cell"),
-      std::string::npos);
-  EXPECT_NE(
-      parse_error(std::string(kMinimal) + "gps:\n  lost_stretches: [{start: 5.0, end: 2.0}]\n")
-          .second.find("end must be after start"),
-      std::string::npos);
+  EXPECT_NE(test::parse_error(std::string(kMinimal) +
+                              "terrain:\n  cell: 0.05\n  waves: [{amplitude: 1.0}]\n")
+                .second.find("raise terrain.cell"),
+            std::string::npos);
+  EXPECT_NE(test::parse_error(std::string(kMinimal) +
+                              "gps:\n  lost_stretches: [{start: 5.0, end: 2.0}]\n")
+                .second.find("end must be after start"),
+            std::string::npos);
 }
 
 TEST(Scenario, YamlSyntaxErrorHasLine) {
-  const auto [line, message] = parse_error("name: x\nsensor: {model: vlp16\n");
+  const auto [line, message] = test::parse_error("name: x\nsensor: {model: vlp16\n");
   EXPECT_GT(line, 0);
   EXPECT_NE(message.find("YAML syntax error"), std::string::npos);
 }

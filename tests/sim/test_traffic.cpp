@@ -27,18 +27,6 @@ const char* kPassingCar =
     "    - kind: car\n"
     "      path: {speed: 20.0, waypoints: [{x: -20.0, y: -8.0}, {x: 60.0, y: -8.0}]}\n";
 
-std::pair<std::int64_t, std::string> parse_error(const std::string& text) {
-  try {
-    parse_scenario(text, "bad.yaml");
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::kInput);
-    EXPECT_EQ(e.where().file, "bad.yaml");
-    return {e.where().line, e.message()};
-  }
-  ADD_FAILURE() << "no error for:\n" << text;
-  return {0, ""};
-}
-
 Eigen::Vector3d world_point(const Simulation& sim, int k, const Point& p) {
   const Eigen::Isometry3d sensor = sim.motion().vehicle_pose(sim.frame_time(k)) * sim.mount();
   return sensor * Eigen::Vector3d(p.x, p.y, p.z);
@@ -217,21 +205,21 @@ TEST(Traffic, BadKindOrPathNamesFileAndLine) {
       "  waypoints: [{x: 0.0, y: 0.0}, {x: 10.0, y: 0.0}]\n"
       "objects:\n"
       "  road_users:\n";
-  auto [l1, m1] = parse_error(head + "    - kind: tram\n");
+  auto [l1, m1] = test::parse_error(head + "    - kind: tram\n");
   EXPECT_EQ(l1, 5);
   EXPECT_NE(m1.find("car | truck | bus | pedestrian | cyclist"), std::string::npos) << m1;
-  auto [l2, m2] = parse_error(head + "    - kind: car\n    - kind: truck\n      path: {}\n");
+  auto [l2, m2] = test::parse_error(head + "    - kind: car\n    - kind: truck\n      path: {}\n");
   EXPECT_EQ(l2, 5);
   EXPECT_NE(m2.find("road_users[0].path.waypoints needs at least two"), std::string::npos) << m2;
-  auto [l3, m3] = parse_error(head +
-                              "    - kind: car\n"
-                              "      path:\n"
-                              "        waypoints:\n"
-                              "          - {x: 1.0, y: 2.0}\n"
-                              "          - {x: 1.0, y: 2.0}\n");
+  auto [l3, m3] = test::parse_error(head +
+                                    "    - kind: car\n"
+                                    "      path:\n"
+                                    "        waypoints:\n"
+                                    "          - {x: 1.0, y: 2.0}\n"
+                                    "          - {x: 1.0, y: 2.0}\n");
   EXPECT_EQ(l3, 9);
   EXPECT_NE(m3.find("road_users[0].path.waypoints[1] repeats"), std::string::npos) << m3;
-  auto [l4, m4] = parse_error(head + "    - {kind: car, speed: 3.0}\n");
+  auto [l4, m4] = test::parse_error(head + "    - {kind: car, speed: 3.0}\n");
   EXPECT_EQ(l4, 5);
   EXPECT_NE(m4.find("unknown key 'objects.road_users[0].speed'"), std::string::npos) << m4;
 }
@@ -244,12 +232,12 @@ TEST(Traffic, RouteTooLongToTabulateIsRefusedAtItsLine) {
       "objects:\n"
       "  road_users:\n"
       "    - kind: pedestrian\n";
-  auto [line, message] = parse_error(
+  auto [line, message] = test::parse_error(
       head + "      path: {speed: 0.05, waypoints: [{x: 0.0, y: 5.0}, {x: 1.0e6, y: 5.0}]}\n");
   EXPECT_EQ(line, 6);
   EXPECT_NE(message.find("road_users[0].path may take up to 20000000 s"), std::string::npos)
       << message;
-  auto [ego_line, ego_message] = parse_error(
+  auto [ego_line, ego_message] = test::parse_error(
       "name: x\npath:\n  speed: 0.05\n  waypoints: [{x: 0.0, y: 0.0}, {x: 1.0e6, y: 0.0}]\n");
   EXPECT_EQ(ego_line, 3);
   EXPECT_NE(ego_message.find("path may take up to"), std::string::npos) << ego_message;
