@@ -42,6 +42,49 @@ std::vector<std::uint32_t> frame_labels(const std::string& labels_dir, const std
   return labels;
 }
 
+/// One method's scores on one frame; on the view frame its PLY and PNG are written into
+/// out_dir too (and named in summary.files).
+FrameGroundScore score_method(const GroundExtractor& extractor, const RangeImage& image,
+                              const std::vector<std::uint32_t>& labels, std::size_t frame,
+                              const fs::path& out_dir, GroundSummary& summary) {
+  const auto start = std::chrono::steady_clock::now();
+  const GroundLabels ground = extractor.extract(image);
+  FrameGroundScore score;
+  score.milliseconds = ms_since(start);
+  score.frame = frame;
+  score.method = extractor.name();
+  score.labelled = summary.labelled;
+  if (summary.labelled) score.label = score_against_labels(image, ground, labels);
+  score.geometry = score_geometry(image, ground);
+  if (frame == summary.view_frame) {
+    const std::vector<CellClass> classes = classify_cells(image, ground, labels);
+    const std::string ply = "ground_" + score.method + ".ply";
+    const std::string png = "range_image_" + score.method + ".png";
+    write_text_atomically(
+        (out_dir / ply).string(),
+        ground_ply(image, classes, {static_cast<std::uint32_t>(frame), score.method}));
+    // Tall enough rows that a 16-beam image is still readable.
+    write_text_atomically((out_dir / png).string(),
+                          range_image_png(image, classes, std::max(2, 256 / image.rows)));
+    summary.files.push_back(ply);
+    summary.files.push_back(png);
+  }
+  return score;
+}
+
+/// The tables of summary.methods and summary.frames, named in summary.files.
+void write_tables(const fs::path& out_dir, GroundSummary& summary) {
+  write_text_atomically((out_dir / "table.csv").string(), ground_table_csv(summary.methods));
+  write_text_atomically((out_dir / "table.json").string(),
+                        ground_table_json(summary.methods, summary.frames));
+  write_text_atomically((out_dir / "frames.csv").string(), ground_frames_csv(summary.frames));
+  // table.md is what a reader opens first: written last, it exists only when all else does.
+  write_text_atomically((out_dir / "table.md").string(), ground_table_markdown(summary.methods));
+  for (const char* name : {"table.md", "table.csv", "table.json", "frames.csv"}) {
+    summary.files.push_back(name);
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> parse_ground_methods(const std::string& list) {
@@ -106,44 +149,14 @@ GroundSummary run_ground_job(const Config& configured, const GroundRequest& requ
                          : std::vector<std::uint32_t>{};
     const RangeImage image = project_scan(scan, config.sensor);
     for (const auto& extractor : extractors) {
-      const auto start = std::chrono::steady_clock::now();
-      const GroundLabels ground = extractor->extract(image);
-      FrameGroundScore score;
-      score.milliseconds = ms_since(start);
-      score.frame = i;
-      score.method = extractor->name();
-      score.labelled = summary.labelled;
-      if (summary.labelled) score.label = score_against_labels(image, ground, labels);
-      score.geometry = score_geometry(image, ground);
-      summary.frames.push_back(score);
-      if (i == summary.view_frame) {
-        const std::vector<CellClass> classes = classify_cells(image, ground, labels);
-        const std::string ply = "ground_" + score.method + ".ply";
-        const std::string png = "range_image_" + score.method + ".png";
-        write_text_atomically(
-            (out_dir / ply).string(),
-            ground_ply(image, classes, {static_cast<std::uint32_t>(i), score.method}));
-        // Tall enough rows that a 16-beam image is still readable.
-        write_text_atomically((out_dir / png).string(),
-                              range_image_png(image, classes, std::max(2, 256 / image.rows)));
-        summary.files.push_back(ply);
-        summary.files.push_back(png);
-      }
+      summary.frames.push_back(score_method(*extractor, image, labels, i, out_dir, summary));
     }
     if (request.progress) request.progress(i - first + 1, end - first);
   }
 
   summary.methods = summarize_ground(summary.frames);
-  write_text_atomically((out_dir / "table.csv").string(), ground_table_csv(summary.methods));
-  write_text_atomically((out_dir / "table.json").string(),
-                        ground_table_json(summary.methods, summary.frames));
-  write_text_atomically((out_dir / "frames.csv").string(), ground_frames_csv(summary.frames));
-  // table.md is what a reader opens first: written last, it exists only when all else does.
-  write_text_atomically((out_dir / "table.md").string(), ground_table_markdown(summary.methods));
+  write_tables(out_dir, summary);
   staged.commit();
-  for (const char* name : {"table.md", "table.csv", "table.json", "frames.csv"}) {
-    summary.files.push_back(name);
-  }
   return summary;
 }
 

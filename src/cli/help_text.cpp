@@ -56,4 +56,17 @@ void set_subcommand_examples(CLI::App& app) {
   }
 }
 
+void set_top_level_examples(CLI::App& app) {
+  app.footer(std::string("Examples:\n"
+                         "  lidar_slam simulate --scenario data_samples/scenarios/demo.yaml --out "
+                         "demo\n"
+                         "  lidar_slam run --config configs/vlp16.yaml --input demo --ground "
+                         "refined --out runs/demo\n"
+                         "  lidar_slam eval --trajectory runs/demo/trajectory.tum --gt-poses "
+                         "demo/poses.tum\n"
+                         "  lidar_slam compare --config configs/vlp16.yaml --input demo --gps "
+                         "demo/gps.nmea --out cmp\n") +
+             kExitCodes);
+}
+
 }  // namespace lidar_slam::cli

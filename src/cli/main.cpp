@@ -12,6 +12,36 @@
 #include "lidar_slam/common/error.h"
 #include "unknown_words.h"
 
+namespace {
+
+/// Runs the parsed subcommand's action and turns what it throws into a message and an exit
+/// code (input errors 2, internal ones 1).
+int run_parsed(const std::map<const CLI::App*, lidar_slam::cli::Action>& actions) {
+  using namespace lidar_slam;
+  try {
+    for (const auto& [sub, action] : actions) {
+      if (sub->parsed()) return action();
+    }
+    return exit_code::kBadInput;
+  } catch (const Error& e) {
+    std::cerr << "lidar_slam: error: " << e.what() << "\n";
+    return e.kind() == ErrorKind::kInternal ? exit_code::kInternal : exit_code::kBadInput;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // The OS refused a path (permissions, a vanished folder): the user's input, not a bug.
+    // Readers turn these into Errors themselves; this catches a call that was missed.
+    std::cerr << "lidar_slam: error: " << e.path1().string() << ": " << e.code().message() << "\n";
+    return exit_code::kBadInput;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "lidar_slam: error: out of memory\n";
+    return exit_code::kInternal;
+  } catch (const std::exception& e) {
+    std::cerr << "lidar_slam: internal error: " << e.what() << "\n";
+    return exit_code::kInternal;
+  }
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace lidar_slam;
   CLI::App app{"lidar_slam: run, score and compare LiDAR SLAM with different ground extractors"};
@@ -19,15 +49,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   // Every option's default shows in --help, for the subcommands too (they inherit this).
   app.option_defaults()->always_capture_default();
-  app.footer(
-      "Examples:\n"
-      "  lidar_slam simulate --scenario data_samples/scenarios/demo.yaml --out demo\n"
-      "  lidar_slam run --config configs/vlp16.yaml --input demo --ground refined --out runs/demo\n"
-      "  lidar_slam eval --trajectory runs/demo/trajectory.tum --gt-poses demo/poses.tum\n"
-      "  lidar_slam compare --config configs/vlp16.yaml --input demo --gps demo/gps.nmea "
-      "--out cmp\n"
-      "Exit codes: 0 ok, 1 internal error, 2 usage or input error, 3 drift regression, "
-      "4 degraded run (--strict), 130 interrupted.\n");
+  cli::set_top_level_examples(app);
 
   std::map<const CLI::App*, cli::Action> actions;
   auto add = [&](cli::Action (*adder)(CLI::App&)) {
@@ -67,24 +89,5 @@ int main(int argc, char** argv) {
     return exit_code::kBadInput;
   }
 
-  try {
-    for (const auto& [sub, action] : actions) {
-      if (sub->parsed()) return action();
-    }
-    return exit_code::kBadInput;
-  } catch (const Error& e) {
-    std::cerr << "lidar_slam: error: " << e.what() << "\n";
-    return e.kind() == ErrorKind::kInternal ? exit_code::kInternal : exit_code::kBadInput;
-  } catch (const std::filesystem::filesystem_error& e) {
-    // The OS refused a path (permissions, a vanished folder): the user's input, not a bug.
-    // Readers turn these into Errors themselves; this catches a call that was missed.
-    std::cerr << "lidar_slam: error: " << e.path1().string() << ": " << e.code().message() << "\n";
-    return exit_code::kBadInput;
-  } catch (const std::bad_alloc&) {
-    std::cerr << "lidar_slam: error: out of memory\n";
-    return exit_code::kInternal;
-  } catch (const std::exception& e) {
-    std::cerr << "lidar_slam: internal error: " << e.what() << "\n";
-    return exit_code::kInternal;
-  }
+  return run_parsed(actions);
 }

@@ -134,6 +134,52 @@ void append_voxel_means(const RangeImage& image, const SegmentedCloud& cloud,
   }
 }
 
+/// LeGO's edge picks of one sub-region, in `order` (most curved first): the first
+/// sharp_per_region are sharp and less sharp, up to less_sharp_per_region less sharp.
+template <class MakeFeature>
+void pick_edges(const SegmentedCloud& cloud, const FeatureOptions& options,
+                const std::vector<int>& order, const MakeFeature& feature, FeatureBuffers& c,
+                Features& features) {
+  int edges = 0;
+  for (const int i : order) {
+    const auto u = static_cast<std::size_t>(i);
+    if (c.picked[u]) continue;
+    ++edges;
+    if (edges <= options.sharp_per_region) {
+      c.label[u] = 2;
+      features.sharp.push_back(feature(i));
+      features.less_sharp.push_back(feature(i));
+    } else if (edges <= options.less_sharp_per_region) {
+      c.label[u] = 1;
+      features.less_sharp.push_back(feature(i));
+    } else {
+      break;
+    }
+    c.picked[u] = 1;
+    suppress_neighbours(cloud, i, c);
+  }
+}
+
+/// LeGO's flat picks of one sub-region, in `order` (least curved first); the last one is not
+/// suppressed (LeGO's quirk).
+template <class MakeFeature>
+void pick_flats(const SegmentedCloud& cloud, const FeatureOptions& options,
+                const std::vector<int>& order, const MakeFeature& feature, FeatureBuffers& c,
+                Features& features) {
+  int flats = 0;
+  for (const int i : order) {
+    if (options.flat_per_region <= 0) break;
+    const auto u = static_cast<std::size_t>(i);
+    if (c.picked[u]) continue;
+    c.label[u] = -1;
+    features.flat.push_back(feature(i));
+    ++flats;
+    if (flats >= options.flat_per_region) break;
+    c.picked[u] = 1;
+    suppress_neighbours(cloud, i, c);
+  }
+}
+
 }  // namespace
 
 FeaturePoint make_feature_point(const RangeImage& image, int cell, double scan_period,
@@ -196,38 +242,8 @@ void extract_features(const RangeImage& image, const SegmentedCloud& cloud,
       if (sp >= ep) continue;
       order_region(cloud, c, options, sp, ep, edge_order, flat_order);
 
-      int edges = 0;
-      for (const int i : edge_order) {
-        const auto u = static_cast<std::size_t>(i);
-        if (c.picked[u]) continue;
-        ++edges;
-        if (edges <= options.sharp_per_region) {
-          c.label[u] = 2;
-          features.sharp.push_back(feature(i));
-          features.less_sharp.push_back(feature(i));
-        } else if (edges <= options.less_sharp_per_region) {
-          c.label[u] = 1;
-          features.less_sharp.push_back(feature(i));
-        } else {
-          break;
-        }
-        c.picked[u] = 1;
-        suppress_neighbours(cloud, i, c);
-      }
-
-      int flats = 0;
-      for (const int i : flat_order) {
-        if (options.flat_per_region <= 0) break;
-        const auto u = static_cast<std::size_t>(i);
-        if (c.picked[u]) continue;
-        c.label[u] = -1;
-        features.flat.push_back(feature(i));
-        ++flats;
-        if (flats >= options.flat_per_region) break;
-        c.picked[u] = 1;
-        suppress_neighbours(cloud, i, c);
-      }
-
+      pick_edges(cloud, options, edge_order, feature, c, features);
+      pick_flats(cloud, options, flat_order, feature, c, features);
       for (int i = sp; i <= ep; ++i) {
         if (c.label[static_cast<std::size_t>(i)] <= 0) less_flat_row.push_back(i);
       }

@@ -63,20 +63,8 @@ int column_from_yaw(float yaw_rad, int cols) {
   return col;
 }
 
-}  // namespace
-
-int azimuth_column(float x, float y, int cols) { return column_from_yaw(fast_atan2(y, x), cols); }
-
-RangeImage project_scan(const Scan& scan, const SensorOptions& sensor) {
-  RangeImage image;
-  ProjectionScratch scratch;
-  project_scan(scan, sensor, image, scratch);
-  return image;
-}
-
-void project_scan(const Scan& scan, const SensorOptions& sensor, RangeImage& image,
-                  ProjectionScratch& scratch) {
-  std::vector<float>& yaw = scratch.azimuth;
+/// `image` sized for `sensor` with every cell empty (infinite range, NaN point and time).
+void reset_image(const SensorOptions& sensor, RangeImage& image) {
   image.rows = sensor.rows;
   image.cols = sensor.columns;
   const auto cells = static_cast<std::size_t>(image.rows) * static_cast<std::size_t>(image.cols);
@@ -92,7 +80,23 @@ void project_scan(const Scan& scan, const SensorOptions& sensor, RangeImage& ima
     throw Error(ErrorKind::kInternal,
                 "project_scan: the sensor's rows, columns or elevations are still auto");
   }
+}
 
+}  // namespace
+
+int azimuth_column(float x, float y, int cols) { return column_from_yaw(fast_atan2(y, x), cols); }
+
+RangeImage project_scan(const Scan& scan, const SensorOptions& sensor) {
+  RangeImage image;
+  ProjectionScratch scratch;
+  project_scan(scan, sensor, image, scratch);
+  return image;
+}
+
+void project_scan(const Scan& scan, const SensorOptions& sensor, RangeImage& image,
+                  ProjectionScratch& scratch) {
+  std::vector<float>& yaw = scratch.azimuth;
+  reset_image(sensor, image);
   const std::vector<Point>& points = scan.points;
   yaw.resize(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) yaw[i] = fast_atan2(points[i].y, points[i].x);

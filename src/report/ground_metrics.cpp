@@ -46,6 +46,52 @@ CellKey cell_of(const Eigen::Vector3f& p, double size) {
           static_cast<long long>(std::floor(p.y() / size))};
 }
 
+/// RMS distance of the ground points to the plane of their cell, over the cells with at least
+/// `min_cell_points` (and 3) points; NaN when there is none.
+double plane_noise_rms(const std::map<CellKey, PlaneSums>& planes, int min_cell_points) {
+  double squared = 0;
+  std::size_t fitted = 0;
+  for (const auto& [key, sums] : planes) {
+    if (sums.n < static_cast<std::size_t>(std::max(3, min_cell_points))) continue;
+    Eigen::Vector3d mean, normal;
+    double variance = 0;
+    sums.solve(mean, normal, variance);
+    // The smallest eigenvalue is the mean squared distance to the fitted plane.
+    squared += variance * static_cast<double>(sums.n);
+    fitted += sums.n;
+  }
+  return fitted ? std::sqrt(squared / static_cast<double>(fitted)) : kNaN;
+}
+
+/// Ground points more than elevated_height above the local ground level: the 5th-percentile
+/// height of all returns in their cell, lowest over the cell and its 8 neighbours. Reorders
+/// each cell's `heights`.
+std::size_t elevated_points(const RangeImage& image, const GroundLabels& ground,
+                            std::map<CellKey, std::vector<float>>& heights,
+                            const GeometryScoreOptions& options) {
+  std::map<CellKey, float> level;
+  for (auto& [key, z] : heights) {
+    const auto k = static_cast<std::ptrdiff_t>(static_cast<double>(z.size() - 1) * 0.05);
+    std::nth_element(z.begin(), z.begin() + k, z.end());
+    level[key] = z[static_cast<std::size_t>(k)];
+  }
+  std::size_t elevated = 0;
+  for (std::size_t cell = 0; cell < ground.cells.size(); ++cell) {
+    if (ground.cells[cell] != GroundLabel::kGround) continue;
+    const Eigen::Vector3f& p = image.point[cell];
+    const CellKey key = cell_of(p, options.cell_size);
+    float lowest = std::numeric_limits<float>::infinity();
+    for (long long dx = -1; dx <= 1; ++dx) {
+      for (long long dy = -1; dy <= 1; ++dy) {
+        const auto it = level.find({key.first + dx, key.second + dy});
+        if (it != level.end()) lowest = std::min(lowest, it->second);
+      }
+    }
+    if (p.z() > lowest + options.elevated_height) ++elevated;
+  }
+  return elevated;
+}
+
 }  // namespace
 
 void finish_scores(LabelScore& s) {
@@ -100,40 +146,9 @@ GeometryScore score_geometry(const RangeImage& image, const GroundLabels& ground
     if (r >= options.plane_min_range && r <= options.plane_max_range) annulus.add(p.cast<double>());
   }
 
-  double squared = 0;
-  std::size_t fitted = 0;
-  for (const auto& [key, sums] : planes) {
-    if (sums.n < static_cast<std::size_t>(std::max(3, options.min_cell_points))) continue;
-    Eigen::Vector3d mean, normal;
-    double variance = 0;
-    sums.solve(mean, normal, variance);
-    // The smallest eigenvalue is the mean squared distance to the fitted plane.
-    squared += variance * static_cast<double>(sums.n);
-    fitted += sums.n;
-  }
-  score.plane_noise_rms = fitted ? std::sqrt(squared / static_cast<double>(fitted)) : kNaN;
-
-  std::map<CellKey, float> level;
-  for (auto& [key, z] : heights) {
-    const auto k = static_cast<std::ptrdiff_t>(static_cast<double>(z.size() - 1) * 0.05);
-    std::nth_element(z.begin(), z.begin() + k, z.end());
-    level[key] = z[static_cast<std::size_t>(k)];
-  }
-  std::size_t elevated = 0;
-  for (std::size_t cell = 0; cell < ground.cells.size(); ++cell) {
-    if (ground.cells[cell] != GroundLabel::kGround) continue;
-    const Eigen::Vector3f& p = image.point[cell];
-    const CellKey key = cell_of(p, options.cell_size);
-    float lowest = std::numeric_limits<float>::infinity();
-    for (long long dx = -1; dx <= 1; ++dx) {
-      for (long long dy = -1; dy <= 1; ++dy) {
-        const auto it = level.find({key.first + dx, key.second + dy});
-        if (it != level.end()) lowest = std::min(lowest, it->second);
-      }
-    }
-    if (p.z() > lowest + options.elevated_height) ++elevated;
-  }
-  score.elevated_share = ratio(elevated, score.ground_points);
+  score.plane_noise_rms = plane_noise_rms(planes, options.min_cell_points);
+  score.elevated_share =
+      ratio(elevated_points(image, ground, heights, options), score.ground_points);
 
   score.plane_height = kNaN;
   if (annulus.n >= 3) {
