@@ -60,6 +60,27 @@ find_library(ZSTD_LIBRARY NAMES zstd REQUIRED)
 find_path(LZ4_INCLUDE_DIR lz4frame.h REQUIRED)
 find_library(LZ4_LIBRARY NAMES lz4 REQUIRED)
 find_package(ZLIB REQUIRED)
+# ROS 1 .bag files (librosbag-storage-dev). Its catkin CMake file wants catkin's pluginlib,
+# and Debian ships the ROS 2 one, so the library and headers are found directly; bag.h
+# includes pluginlib (ROS 2's, under its own include folders) for the encryptor plugins.
+find_path(ROSBAG_INCLUDE_DIR rosbag/bag.h REQUIRED)
+find_path(PLUGINLIB_INCLUDE_DIR pluginlib/class_loader.hpp PATH_SUFFIXES pluginlib REQUIRED)
+find_path(CLASS_LOADER_INCLUDE_DIR class_loader/multi_library_class_loader.hpp
+          PATH_SUFFIXES class_loader REQUIRED)
+find_path(RCPPUTILS_INCLUDE_DIR rcpputils/shared_library.hpp PATH_SUFFIXES rcpputils REQUIRED)
+find_path(RCUTILS_INCLUDE_DIR rcutils/types.h PATH_SUFFIXES rcutils REQUIRED)
+find_path(AMENT_INDEX_INCLUDE_DIR ament_index_cpp/get_package_prefix.hpp
+          PATH_SUFFIXES ament_index_cpp REQUIRED)
+set(ROSBAG_LIBS)
+foreach(lib rosbag_storage roslz4 bz2 roscpp_serialization rostime cpp_common console_bridge)
+  find_library(ROSBAG_${lib}_LIBRARY NAMES ${lib} REQUIRED)
+  list(APPEND ROSBAG_LIBS ${ROSBAG_${lib}_LIBRARY})
+endforeach()
+add_library(lidar_slam_rosbag INTERFACE)
+target_include_directories(lidar_slam_rosbag SYSTEM INTERFACE ${ROSBAG_INCLUDE_DIR}
+  ${PLUGINLIB_INCLUDE_DIR} ${CLASS_LOADER_INCLUDE_DIR} ${RCPPUTILS_INCLUDE_DIR}
+  ${RCUTILS_INCLUDE_DIR} ${AMENT_INDEX_INCLUDE_DIR})
+target_link_libraries(lidar_slam_rosbag INTERFACE ${ROSBAG_LIBS})
 add_library(lidar_slam_pcl INTERFACE)
 target_include_directories(lidar_slam_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIR} ${FLANN_INCLUDE_DIR}
                            ${Boost_INCLUDE_DIRS})
@@ -85,7 +106,8 @@ endfunction()
 lidar_slam_layer(common Eigen3::Eigen)
 lidar_slam_layer(config ls_common yaml-cpp)
 lidar_slam_layer(io ls_config lidar_slam_pcl ${GeographicLib_LIBRARIES} ${PCAP_LIBRARY}
-                  SQLite::SQLite3 ${ZSTD_LIBRARY} ${LZ4_LIBRARY} ZLIB::ZLIB)
+                  SQLite::SQLite3 ${ZSTD_LIBRARY} ${LZ4_LIBRARY} ZLIB::ZLIB
+                  lidar_slam_rosbag)
 lidar_slam_layer(frontend ls_io)
 lidar_slam_layer(backend ls_frontend Ceres::ceres lidar_slam_pcl)
 lidar_slam_layer(eval ls_io nlohmann_json::nlohmann_json)

@@ -16,6 +16,10 @@ packages=(
   libzstd-dev liblz4-dev zlib1g-dev  # MCAP bags: chunk compression, CRC-32
   nodejs                             # tests/fixtures/write_mcap.js (@mcap/core), the MCAP writer
   libtbb-dev                         # oneTBB: compare's methods and a run's frames on --jobs threads
+  librosbag-storage-dev              # ROS 1 .bag files (rosbag_storage: none/bz2/lz4 chunks)
+  libclass-loader-dev libtinyxml2-dev librcpputils-dev libament-index-cpp-dev  # what
+                                     # rosbag/bag.h includes through pluginlib, not Depends
+  python3-rosbag python3-sensor-msgs # tests/fixtures/write_ros1_bag.py, the ROS 1 writer
   python3                            # tests/fixtures/write_ros2_bag.py, the independent bag writer
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -70,6 +70,7 @@ RunRequest method_run(const CompareRequest& request, const fs::path& dir,
   run.ground_method = method;
   run.times_file = request.times_file;
   run.topic = request.topic;
+  run.stamp = request.stamp;
   run.first_frame = request.first_frame;
   run.end_frame = request.end_frame;
   run.stride = request.stride;

@@ -107,6 +107,7 @@ GroundSummary run_ground_job(const Config& configured, const GroundRequest& requ
   FrameSourceOptions source_options;
   source_options.scan_period = config.sensor.scan_period;
   source_options.topic = request.topic;
+  source_options.stamp = request.stamp;
   const FrameSource source = FrameSource::open(request.input, source_options);
   if (source.size() == 0) throw_input_error(request.input, -1, "no frames in the sequence");
   const std::size_t first = request.first_frame;

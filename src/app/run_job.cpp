@@ -278,6 +278,7 @@ FrameSource open_source(const Config& config, const RunRequest& request) {
   options.scan_period = config.sensor.scan_period;
   options.stride = request.stride;
   options.topic = request.topic;
+  options.stamp = request.stamp;
   FrameSource source = FrameSource::open(request.input, options);
   if (source.size() == 0) throw Error(ErrorKind::kInput, "no frames in " + request.input);
   if (request.first_frame >= std::min(request.end_frame, source.size())) {

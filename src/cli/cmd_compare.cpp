@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
 
@@ -15,6 +16,7 @@
 #include "lidar_slam/common/frame_range.h"
 #include "lidar_slam/config/config.h"
 #include "lidar_slam/config/eval_options.h"
+#include "recording_args.h"
 
 namespace lidar_slam::cli {
 namespace {
@@ -54,8 +56,7 @@ Action add_compare_command(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingPath);
   sub->add_option("--times", r.times_file, "explicit frame times")->check(CLI::ExistingFile);
-  sub->add_option("--topic", r.topic,
-                  "bag topic of the frames (default: the bag's only PointCloud2 topic)");
+  add_recording_options(sub, r.topic, r.stamp);
   sub->add_option("--gps-topic", r.reference.gps_topic,
                   "bag topic of the NavSatFix messages (default: the bag's only one)");
   auto* gps =

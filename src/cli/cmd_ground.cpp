@@ -1,5 +1,6 @@
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 
 #include "commands.h"
@@ -10,6 +11,7 @@
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/common/frame_range.h"
 #include "lidar_slam/config/config.h"
+#include "recording_args.h"
 
 namespace lidar_slam::cli {
 namespace {
@@ -39,8 +41,7 @@ Action add_ground_command(CLI::App& app) {
                   "sequence folder (KITTI drive, .bin/.pcd folder, "
                   "simulator output)")
       ->required();
-  sub->add_option("--topic", a->request.topic,
-                  "bag topic of the frames (default: the bag's only PointCloud2 topic)");
+  add_recording_options(sub, a->request.topic, a->request.stamp);
   sub->add_option("--labels", a->request.labels_dir,
                   "folder of per-frame .label files (default: the sequence's labels/)")
       ->check(CLI::ExistingDirectory);

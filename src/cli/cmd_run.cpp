@@ -1,6 +1,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -11,6 +12,7 @@
 #include "lidar_slam/app/run_job.h"
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/common/frame_range.h"
+#include "recording_args.h"
 
 namespace lidar_slam::cli {
 namespace {
@@ -39,8 +41,7 @@ Action add_run_command(CLI::App& app) {
   sub->add_option("--out", args->request.out_dir, "results folder (created)")->default_val("run");
   sub->add_option("--frames", args->frames, "frames A:B (A to B-1), A:, :B or N (= 0:N)");
   sub->add_option("--times", args->request.times_file, "explicit frame times file");
-  sub->add_option("--topic", args->request.topic,
-                  "bag topic of the frames (default: the bag's only PointCloud2 topic)");
+  add_recording_options(sub, args->request.topic, args->request.stamp);
   sub->add_option("--stride", args->request.stride, "use every N-th frame (10 Hz at 5: 2 Hz)")
       ->check(CLI::PositiveNumber);
   sub->add_flag("--force", args->request.force, "replace an earlier run's results folder");

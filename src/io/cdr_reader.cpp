@@ -21,13 +21,30 @@ CdrReader::CdrReader(const std::uint8_t* data, std::size_t size, std::string fil
   big_endian_ = data[1] == 0;
 }
 
+CdrReader::CdrReader(const std::uint8_t* data, std::size_t size, std::string file,
+                     std::string where, std::int64_t base, bool ros1)
+    : data_(data),
+      size_(size),
+      at_(0),
+      ros1_(ros1),
+      file_(std::move(file)),
+      where_(std::move(where)),
+      base_(base) {}
+
+CdrReader CdrReader::ros1(const std::uint8_t* data, std::size_t size, std::string file,
+                          std::string where, std::int64_t base) {
+  return CdrReader(data, size, std::move(file), std::move(where), base, true);
+}
+
 void CdrReader::fail(const std::string& message) const {
-  const std::string text = where_ + " at byte " + std::to_string(at_) + " of its CDR: " + message;
+  const std::string text = where_ + " at byte " + std::to_string(at_) + " of its " +
+                           (ros1_ ? "ROS 1 serialisation" : "CDR") + ": " + message;
   if (base_ >= 0) throw_input_error_at_offset(file_, base_ + static_cast<std::int64_t>(at_), text);
   throw_input_error(file_, -1, text);
 }
 
 void CdrReader::align(std::size_t n) {
+  if (ros1_) return;
   const std::size_t body = at_ - 4;
   const std::size_t pad = (n - body % n) % n;
   if (pad > size_ - at_) fail("ends inside alignment padding");
@@ -66,6 +83,7 @@ std::string CdrReader::string() {
   const std::uint32_t n = u32();
   if (n == 0) return {};  // some writers send 0 for the empty string
   const std::uint8_t* p = take(n, "string");
+  if (ros1_) return std::string(reinterpret_cast<const char*>(p), n);
   if (p[n - 1] != 0) fail("string of " + std::to_string(n) + " bytes does not end with NUL");
   return std::string(reinterpret_cast<const char*>(p), n - 1);
 }

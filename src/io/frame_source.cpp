@@ -206,7 +206,8 @@ FrameSource FrameSource::open_every_frame(const std::string& input,
   std::error_code ec;
   if (!fs::exists(root, ec)) throw_input_error(input, -1, "no such folder");
   {
-    if (std::shared_ptr<const RecordingFrames> r = open_recording_frames(input, {options.topic})) {
+    if (std::shared_ptr<const RecordingFrames> r =
+            open_recording_frames(input, {options.topic, options.stamp})) {
       FrameSource source;
       for (std::size_t i = 0; i < r->size(); ++i) source.paths_.push_back(r->frame_name(i));
       source.stamps_ = r->stamps();
@@ -218,6 +219,9 @@ FrameSource FrameSource::open_every_frame(const std::string& input,
     }
   }
   if (!is_dir(root)) throw_input_error(input, -1, "not a folder (give the folder of the frames)");
+  if (options.stamp == FrameStamp::kBag) {
+    throw_usage_error("--stamp bag is for bags; " + input + " is a folder of frame files");
+  }
   const Layout layout = detect_layout(root);
   FrameSource source;
   source.paths_ = list_frames(layout.frames);

@@ -6,6 +6,7 @@
 
 #include "csv_text.h"
 #include "lidar_slam/common/error.h"
+#include "lidar_slam/io/ros1_frames.h"
 #include "lidar_slam/io/rtklib_pos.h"
 #include "lidar_slam/io/velodyne_gps.h"
 #include "point_cloud_io_detail.h"
@@ -197,6 +198,7 @@ GpsLog read_gps_log(const std::string& path, const GpsReadOptions& options) {
   if (ext == ".pos") return read_rtklib_pos(path, options);
   if (ext == ".db3") return read_ros2_navsatfix(path, options);
   if (ext == ".mcap") return read_ros2_navsatfix(path, options);  // ROS 2's MCAP storage
+  if (ext == ".bag" || starts_like_ros1_bag(path)) return read_ros1_navsatfix(path, options);
   return starts_like_nmea(path) ? read_nmea(path, options) : read_gps_csv(path, options);
 }
 

@@ -3,6 +3,8 @@
 
 #include <filesystem>
 
+#include "lidar_slam/common/error.h"
+#include "lidar_slam/io/ros1_frames.h"
 #include "lidar_slam/io/ros2_frames.h"
 #include "lidar_slam/io/velodyne_sweeps.h"
 #include "point_cloud_io_detail.h"
@@ -17,14 +19,19 @@ std::unique_ptr<RecordingFrames> open_recording_frames(const std::string& path,
     if (!std::filesystem::is_regular_file(std::filesystem::path(path) / "metadata.yaml", ec)) {
       return nullptr;
     }
-    return open_ros2_frames(path, options.topic);
+    return open_ros2_frames(path, options.topic, options.stamp);
   }
   const std::string ext = detail::lower_extension(path);
   if (ext == ".pcap" || ext == ".pcapng") {
+    if (options.stamp == FrameStamp::kBag) {
+      throw_usage_error("--stamp bag is for bags: a capture's sweeps are timed by their packets");
+    }
     return std::make_unique<VelodyneSweeps>(open_pcap_packets(path));
   }
-  if (ext == ".db3") return open_ros2_frames(path, options.topic);
-  if (ext == ".mcap") return open_ros2_frames(path, options.topic);  // ROS 2's MCAP storage
+  if (ext == ".db3") return open_ros2_frames(path, options.topic, options.stamp);
+  if (ext == ".mcap") return open_ros2_frames(path, options.topic, options.stamp);  // ROS 2's MCAP
+  // ROS 1: by extension, or by its first line when renamed (rosbag writes .bag.active).
+  if (ext == ".bag" || starts_like_ros1_bag(path)) return open_ros1_frames(path, options);
   return nullptr;
 }
 

@@ -6,6 +6,8 @@
 
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/io/gps_log.h"
+#include "lidar_slam/io/ros1_bag.h"
+#include "lidar_slam/io/ros1_frames.h"
 #include "lidar_slam/io/ros_messages.h"
 #include "lidar_slam/io/velodyne_sweeps.h"
 #include "point_cloud_io_detail.h"
@@ -83,10 +85,10 @@ void add_pcap_gps(RecordingInfo& info) {
 void add_cloud_commands(const std::string& quoted, RecordingInfo& info) {
   std::vector<std::string> fixes;
   for (const BagTopic& t : info.topics) {
-    if (t.type == kNavSatFixType) fixes.push_back(t.name);
+    if (t.type == kNavSatFixType || t.type == kRos1NavSatFixType) fixes.push_back(t.name);
   }
   for (const BagTopic& t : info.topics) {
-    if (t.type != kPointCloud2Type) continue;
+    if (t.type != kPointCloud2Type && t.type != kRos1PointCloud2Type) continue;
     const std::string input = " --input " + quoted + " --topic " + t.name;
     info.commands.push_back("lidar_slam run --config CONFIG.yaml" + input + " --out run");
     for (const std::string& fix : fixes) {
@@ -94,6 +96,13 @@ void add_cloud_commands(const std::string& quoted, RecordingInfo& info) {
                               quoted + " --gps-topic " + fix + " --out compare");
     }
   }
+}
+
+// A ROS 1 bag: its topics (with their time spans) and chunk compression.
+void add_ros1_bag(const std::string& path, RecordingInfo& info) {
+  const Ros1Bag bag(path);
+  info.format = "ROS 1 bag (format 2.0, " + bag.layout().compression + " chunks)";
+  info.topics = bag.topics();
 }
 
 }  // namespace
@@ -116,11 +125,16 @@ RecordingInfo inspect_recording(const std::string& path) {
     }
     return info;
   }
+  if (ext == ".bag" || starts_like_ros1_bag(path)) {
+    add_ros1_bag(path, info);
+    add_cloud_commands(quoted, info);
+    return info;
+  }
   std::error_code ec;
   if (ext != ".db3" && ext != ".mcap" && !std::filesystem::is_directory(path, ec)) {
     throw_input_error(path, -1,
-                      "not a recording lidar_slam reads (.pcap, .pcapng, a ROS 2 .db3 or .mcap "
-                      "bag or its folder)");
+                      "not a recording lidar_slam reads (.pcap, .pcapng, a ROS 1 .bag, a ROS 2 "
+                      ".db3 or .mcap bag or its folder)");
   }
   const std::unique_ptr<BagReader> bag = open_bag(path);
   info.format = std::string("ROS 2 bag (") + (bag_file_of(path).storage) + ")";

@@ -18,9 +18,9 @@ constexpr std::size_t kHeaderStampBytes = 12;  // encapsulation, stamp.sec, stam
 
 class CloudFrames : public RecordingFrames {
  public:
-  CloudFrames(std::unique_ptr<BagReader> bag, BagTopic topic)
+  CloudFrames(std::unique_ptr<BagReader> bag, BagTopic topic, FrameStamp stamp)
       : bag_(std::move(bag)), topic_(std::move(topic)) {
-    index();
+    index(stamp);
   }
 
   std::size_t size() const override { return ids_.size(); }
@@ -46,7 +46,7 @@ class CloudFrames : public RecordingFrames {
   }
 
  private:
-  void index() {
+  void index(FrameStamp from) {
     bag_->start(topic_, kHeaderStampBytes);
     BagMessage m;
     while (bag_->next(m)) {
@@ -54,21 +54,27 @@ class CloudFrames : public RecordingFrames {
       const std::int32_t sec = cdr.i32();
       const std::uint32_t nanosec = cdr.u32();
       if (nanosec >= 1000000000U) cdr.fail("header stamp nanosec " + std::to_string(nanosec));
-      const double stamp = ros_time_seconds(sec, nanosec);
+      const double stamp = from == FrameStamp::kHeader
+                               ? ros_time_seconds(sec, nanosec)
+                               : static_cast<double>(m.stamp_ns / 1000000000) +
+                                     static_cast<double>(m.stamp_ns % 1000000000) / 1e9;
       if (!stamps_.empty() && !(stamp > stamps_.back())) {
-        throw_input_error(bag_->path(), -1,
-                          "message " + std::to_string(m.id) + " of " + topic_.name +
-                              ": header stamp " + std::to_string(stamp) +
-                              " is not after the previous message's " +
-                              std::to_string(stamps_.back()) + " (frame times must increase)");
+        throw_input_error(
+            bag_->path(), -1,
+            "message " + std::to_string(m.id) + " of " + topic_.name +
+                (from == FrameStamp::kHeader ? ": header stamp " : ": receive time ") +
+                std::to_string(stamp) + " is not after the previous message's " +
+                std::to_string(stamps_.back()) + " (frame times must increase)");
       }
       ids_.push_back(m.id);
       stamps_.push_back(stamp);
     }
     if (ids_.empty())
       throw_input_error(bag_->path(), -1, "topic " + topic_.name + " has no messages");
-    time_source_ = "PointCloud2 header stamps of " + topic_.name + " (" +
-                   std::to_string(ids_.size()) + " messages)";
+    time_source_ = std::string(from == FrameStamp::kHeader ? "PointCloud2 header stamps of "
+                                                           : "bag receive times of ") +
+                   topic_.name + " (" + std::to_string(ids_.size()) + " messages, --stamp " +
+                   (from == FrameStamp::kHeader ? "header" : "bag") + ")";
     if (!bag_->note().empty()) time_source_ += "; " + bag_->note();
   }
 
@@ -99,8 +105,8 @@ const BagTopic& default_topic(const BagReader& bag) {
 
 }  // namespace
 
-std::unique_ptr<RecordingFrames> open_ros2_frames(const std::string& path,
-                                                  const std::string& topic) {
+std::unique_ptr<RecordingFrames> open_ros2_frames(const std::string& path, const std::string& topic,
+                                                  FrameStamp stamp) {
   std::unique_ptr<BagReader> bag = open_bag(path);
   const BagTopic chosen = topic.empty() ? default_topic(*bag) : bag->find_topic(topic, "");
   if (chosen.serialization != "cdr") {
@@ -108,8 +114,14 @@ std::unique_ptr<RecordingFrames> open_ros2_frames(const std::string& path,
         bag->path(), -1,
         "topic " + chosen.name + " is serialised as '" + chosen.serialization + "', not cdr");
   }
-  if (chosen.type == kPointCloud2Type) return std::make_unique<CloudFrames>(std::move(bag), chosen);
+  if (chosen.type == kPointCloud2Type) {
+    return std::make_unique<CloudFrames>(std::move(bag), chosen, stamp);
+  }
   if (chosen.type == kScanType) {
+    if (stamp == FrameStamp::kBag) {
+      throw_usage_error("--stamp bag is for PointCloud2 topics: " + chosen.name +
+                        "'s sweeps are timed by their packets");
+    }
     return std::make_unique<VelodyneSweeps>(open_ros2_velodyne_packets(path, chosen.name));
   }
   throw_input_error(bag->path(), -1,

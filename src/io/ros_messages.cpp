@@ -187,6 +187,7 @@ double ros_time_seconds(std::int32_t sec, std::uint32_t nanosec) {
 }
 
 double read_ros_header(CdrReader& cdr) {
+  if (cdr.is_ros1()) cdr.u32();  // seq
   const std::int32_t sec = cdr.i32();
   const std::uint32_t nanosec = cdr.u32();
   if (nanosec >= 1000000000U)

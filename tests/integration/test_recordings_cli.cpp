@@ -115,5 +115,45 @@ TEST(RecordingsCli, KittiPointCloud2BagRunsToTheSamePosesAsThePcdFolder) {
       << wrong.err;
 }
 
+// A ROS 1 bag written by Debian's python3-rosbag (tests/fixtures/write_ros1_bag.py): the run
+// gives the PCD folder's poses byte for byte, info lists it, eval reads its NavSatFix topic,
+// and a truncated copy is exit 2 naming the file and the offset.
+TEST(RecordingsCli, KittiRos1BagRunsToTheSamePosesAsThePcdFolder) {
+  const fs::path out = testing::scratch_dir("recordings_cli", "kitti_ros1");
+  const std::string drive = std::string(LIDAR_SLAM_DATA_DIR) + "/kitti_2011_09_26_drive_0005";
+  const std::string write = "/usr/bin/python3 " + kSource +
+                            "/tests/fixtures/write_ros1_bag.py kitti " + drive + " " +
+                            out.string() + " lz4:4";
+  ASSERT_EQ(std::system(write.c_str()), 0) << write;
+  const std::string bag = (out / "kitti_lz4.bag").string();
+  const std::string config = kSource + "/configs/hdl64e_kitti.yaml";
+  const Outcome from_bag = run_cli({"run", "--quiet", "--config", config, "--input", bag, "--topic",
+                                    "/velodyne_points", "--out", (out / "bag").string()});
+  ASSERT_EQ(from_bag.code, 0) << from_bag.err;
+  const Outcome from_pcd = run_cli({"run", "--quiet", "--config", config, "--input", drive,
+                                    "--frames", "0:4", "--out", (out / "pcd").string()});
+  ASSERT_EQ(from_pcd.code, 0) << from_pcd.err;
+  EXPECT_EQ(lines_in(out / "bag" / "trajectory.tum"), 4U);
+  for (const char* file : {"trajectory.tum", "trajectory.kitti", "times.txt"}) {
+    EXPECT_EQ(testing::bytes(out / "bag" / file), testing::bytes(out / "pcd" / file)) << file;
+  }
+  EXPECT_NE(testing::bytes(out / "bag" / "run.json")
+                .find("PointCloud2 header stamps of "
+                      "/velodyne_points (4 messages, "
+                      "--stamp header)"),
+            std::string::npos);
+  const Outcome info = run_cli({"info", bag});
+  EXPECT_EQ(info.code, 0) << info.err;
+  const Outcome eval = run_cli({"eval", "--trajectory", (out / "bag" / "trajectory.tum").string(),
+                                "--gps", bag, "--gps-topic", "/fix", "--first-metres", "1"});
+  EXPECT_EQ(eval.code, 0) << eval.err;
+  std::ofstream(out / "cut.bag", std::ios::binary)
+      << testing::bytes(fs::path(bag)).substr(0, 100000);
+  const Outcome cut = run_cli({"info", (out / "cut.bag").string()});
+  EXPECT_EQ(cut.code, 2);
+  EXPECT_NE(cut.err.find("cut.bag (byte 13): bag header's index_pos"), std::string::npos)
+      << cut.err;
+}
+
 }  // namespace
 }  // namespace lidar_slam

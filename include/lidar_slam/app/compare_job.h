@@ -17,7 +17,8 @@ namespace lidar_slam {
 struct CompareRequest {
   std::string input;  ///< sequence folder
   std::string times_file;
-  std::string topic;  ///< bag topic of the frames (RunRequest::topic)
+  std::string topic;                       ///< bag topic of the frames (RunRequest::topic)
+  FrameStamp stamp = FrameStamp::kHeader;  ///< a bag frame's time (RunRequest::stamp)
   ReferenceRequest reference;
   std::vector<std::string> methods{"lego", "refined", "gpf"};
   std::string out_dir;  ///< OUT/<method>/ per run, tables and plots in OUT/

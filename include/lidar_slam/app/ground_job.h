@@ -9,13 +9,15 @@
 #include <vector>
 
 #include "lidar_slam/config/config.h"
+#include "lidar_slam/io/recording_frames.h"
 #include "lidar_slam/report/ground_table.h"
 
 namespace lidar_slam {
 
 struct GroundRequest {
-  std::string input;       ///< sequence folder (see FrameSource)
-  std::string topic;       ///< bag topic of the frames (--topic); empty: the only one
+  std::string input;  ///< sequence folder (see FrameSource)
+  std::string topic;  ///< bag topic of the frames (--topic); empty: the only one
+  FrameStamp stamp = FrameStamp::kHeader;  ///< a bag frame's time (--stamp header|bag)
   std::string labels_dir;  ///< per-frame .label files; empty = the sequence's own labels/ if any
   std::string out_dir;     ///< results folder (created)
   bool force = false;      ///< replace an earlier ground job's non-empty out_dir

@@ -6,16 +6,18 @@
 
 #include "lidar_slam/common/trajectory.h"
 #include "lidar_slam/config/config.h"
+#include "lidar_slam/io/recording_frames.h"
 
 namespace lidar_slam {
 
 struct RunRequest {
-  std::string input;            ///< sequence folder (see FrameSource)
-  std::string out_dir;          ///< results folder
-  std::string ground_method;    ///< overrides config.ground.method when non-empty
-  std::string times_file;       ///< optional explicit frame times
-  std::string topic;            ///< bag topic of the frames (--topic); empty: the only one
-  std::size_t first_frame = 0;  ///< --frames A:B (B exclusive)
+  std::string input;          ///< sequence folder (see FrameSource)
+  std::string out_dir;        ///< results folder
+  std::string ground_method;  ///< overrides config.ground.method when non-empty
+  std::string times_file;     ///< optional explicit frame times
+  std::string topic;          ///< bag topic of the frames (--topic); empty: the only one
+  FrameStamp stamp = FrameStamp::kHeader;  ///< a bag frame's time (--stamp header|bag)
+  std::size_t first_frame = 0;             ///< --frames A:B (B exclusive)
   std::size_t end_frame = std::numeric_limits<std::size_t>::max();
   std::size_t stride = 1;  ///< --stride N: every N-th frame on disk; --frames counts kept ones
   bool force = false;      ///< allow writing into an existing results folder

@@ -15,6 +15,11 @@ class CdrReader {
   /// offset `base` + the position in the message.
   CdrReader(const std::uint8_t* data, std::size_t size, std::string file, std::string where,
             std::int64_t base = -1);
+  /// A reader of ROS 1 serialisation (see above), naming errors as the constructor does.
+  static CdrReader ros1(const std::uint8_t* data, std::size_t size, std::string file,
+                        std::string where, std::int64_t base = -1);
+  /// True for ROS 1 serialisation (a header then has a seq field first).
+  bool is_ros1() const { return ros1_; }
 
   std::uint8_t u8();
   std::uint16_t u16();
@@ -37,6 +42,8 @@ class CdrReader {
   [[noreturn]] void fail(const std::string& message) const;
 
  private:
+  CdrReader(const std::uint8_t* data, std::size_t size, std::string file, std::string where,
+            std::int64_t base, bool ros1);
   void align(std::size_t n);
   const std::uint8_t* take(std::size_t n, const char* what);
   template <class T>
@@ -46,6 +53,7 @@ class CdrReader {
   std::size_t size_;
   std::size_t at_ = 4;  // past the encapsulation header
   bool big_endian_ = false;
+  bool ros1_ = false;  // ROS 1 serialisation: no header, no alignment, strings without NUL
   std::string file_, where_;
   std::int64_t base_;
 };

@@ -21,6 +21,8 @@ struct FrameSourceOptions {
   std::size_t stride = 1;
   /// Bag topic of the frames (--topic); empty picks the bag's only frame topic.
   std::string topic;
+  /// A bag frame's time (--stamp): its header stamp or the bag's receive time.
+  FrameStamp stamp = FrameStamp::kHeader;
 };
 
 /// Accepts: a folder of .bin or .pcd files; a KITTI raw drive folder (velodyne_points/data/);

@@ -101,6 +101,8 @@ GpsLog read_gps_csv(const std::string& path, const GpsReadOptions& options = {})
 /// NavSatFix messages of a ROS 2 .db3 bag, stamped from their headers; a fix's `line` is its
 /// message's row id. Status -1 (no fix) is dropped as "no fix".
 GpsLog read_ros2_navsatfix(const std::string& path, const GpsReadOptions& options = {});
+/// The NavSatFix messages of a ROS 1 .bag (as read_ros2_navsatfix, stamped from headers).
+GpsLog read_ros1_navsatfix(const std::string& path, const GpsReadOptions& options = {});
 
 /// The band of plausible heights in metres (ellipsoidal or above mean sea level): the lowest
 /// land, the Dead Sea shore at -430 m, plus the geoid's deepest undulation (-106 m) with margin;

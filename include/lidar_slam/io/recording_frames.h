@@ -27,15 +27,25 @@ class RecordingFrames {
   virtual std::string note() const { return {}; }
 };
 
+/// Which time a bag's PointCloud2 frame gets (--stamp).
+enum class FrameStamp {
+  kHeader,  ///< the message's header stamp: when the sensor took the sweep (the default)
+  kBag,     ///< the bag's receive time: when the recorder got the message (for drivers that
+            ///< leave the header stamp zero or stamp in their own clock)
+};
+
 /// Options for the recording readers.
 struct RecordingOptions {
   /// Topic holding the frames in a bag (empty: the only PointCloud2 topic, else the only
   /// VelodyneScan topic).
   std::string topic;
+  /// Time of a PointCloud2 frame (bags only; a pcap's sweeps are timed by their packets).
+  FrameStamp stamp = FrameStamp::kHeader;
 };
 
 /// The frames of `path` when it is a recording file this tool reads (.pcap, .pcapng, a ROS 2
-/// .db3 bag of PointCloud2 or Velodyne packets), else nullptr (a folder of frame files, say).
+/// .db3 bag of PointCloud2 or Velodyne packets, a ROS 1 .bag of PointCloud2), else nullptr (a
+/// folder of frame files, say).
 std::unique_ptr<RecordingFrames> open_recording_frames(const std::string& path,
                                                        const RecordingOptions& options = {});
 

@@ -11,7 +11,7 @@ namespace lidar_slam {
 
 struct RecordingInfo {
   std::string path;
-  std::string format;            ///< "Velodyne pcap", "ROS 2 bag (sqlite3)" or "ROS 2 bag (mcap)"
+  std::string format;            ///< "Velodyne pcap", "ROS 2 bag (sqlite3|mcap)", "ROS 1 bag (...)"
   std::vector<BagTopic> topics;  ///< bags only
   std::string bag_note;          ///< what the bag reader passed over (a truncated end)
   std::string sensor;            ///< e.g. "HDL-32E, strongest return" (empty when none)
