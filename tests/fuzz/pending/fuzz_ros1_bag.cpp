@@ -1,3 +1,5 @@
+// Not built yet (CMake builds tests/fuzz/*.cpp only): move it up one folder once a run of
+// scripts/fuzz.sh --runs 30000 on it finds nothing; see docs/FUZZING.md.
 // libFuzzer target: a ROS 1 .bag: our record walk (ros1_bag_records.cpp), then rosbag_storage
 // reading the chunks (none, bz2, lz4) and the index, whose exceptions must become input
 // Errors, then the ROS 1 deserialisation of the PointCloud2 frames; then the same bag as a GPS
