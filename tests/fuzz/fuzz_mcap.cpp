@@ -5,14 +5,12 @@
 //   python3 tests/fixtures/write_ros2_bag.py seed - |
 //     node tests/fixtures/write_mcap.js tests/fuzz/corpus/fuzz_mcap/zstd_4096_index.mcap zstd 4096
 // (and none 0 index, none 4096 noindex, lz4 4096 index).
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
 #include "fuzz_input_file.h"
+#include "fuzz_recording_checks.h"
 #include "lidar_slam/common/error.h"
-#include "lidar_slam/io/frame_source.h"
-#include "lidar_slam/io/gps_log.h"
 #include "lidar_slam/io/mcap_bag.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -32,23 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   } catch (const lidar_slam::Error&) {
   }
-  try {
-    const lidar_slam::FrameSource source = lidar_slam::FrameSource::open(path);
-    for (std::size_t i = 0; i < source.size(); ++i) {
-      const lidar_slam::Scan scan = source.read(i);
-      for (const lidar_slam::Point& p : scan.points) {
-        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) __builtin_trap();
-        if (scan.has_time && !std::isfinite(p.time)) __builtin_trap();
-      }
-    }
-  } catch (const lidar_slam::Error&) {
-  }
-  try {
-    const lidar_slam::GpsLog log = lidar_slam::read_gps_log(path);
-    for (const lidar_slam::GpsFix& f : log.fixes) {
-      if (!f.enu.allFinite()) __builtin_trap();
-    }
-  } catch (const lidar_slam::Error&) {
-  }
+  lidar_slam::fuzz::read_every_frame(path);
+  lidar_slam::fuzz::read_gps_fixes(path);
   return 0;
 }

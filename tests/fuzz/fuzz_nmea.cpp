@@ -1,21 +1,13 @@
 // libFuzzer target: NMEA 0183 logs through the format detection of read_gps_log (a file
 // whose first line starts with '$'), down to the GGA/RMC/GST field parsers.
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
 #include "fuzz_input_file.h"
-#include "lidar_slam/common/error.h"
-#include "lidar_slam/io/gps_log.h"
+#include "fuzz_recording_checks.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = lidar_slam::fuzz::write_input("log.nmea", data, size);
-  try {
-    const lidar_slam::GpsLog log = lidar_slam::read_gps_log(path);
-    for (const lidar_slam::GpsFix& fix : log.fixes) {
-      if (!fix.enu.allFinite() || !std::isfinite(fix.stamp)) __builtin_trap();
-    }
-  } catch (const lidar_slam::Error&) {
-  }
+  lidar_slam::fuzz::read_gps_fixes(path);
   return 0;
 }

@@ -1,15 +1,13 @@
 // libFuzzer target: a KITTI OXTS folder (read_gps_log detects it). The input up to the first
 // NUL byte is the record data/0000000000.txt; the rest, when present, is timestamps.txt, so
 // both the record parser and the date-time parser are exercised.
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 
 #include "fuzz_input_file.h"
-#include "lidar_slam/common/error.h"
-#include "lidar_slam/io/gps_log.h"
+#include "fuzz_recording_checks.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace fuzz = lidar_slam::fuzz;
@@ -25,12 +23,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } else {
     fuzz::write_input("oxts/timestamps.txt", nul + 1, size - record_size - 1);
   }
-  try {
-    const lidar_slam::GpsLog log = lidar_slam::read_gps_log(folder);
-    for (const lidar_slam::GpsFix& fix : log.fixes) {
-      if (!fix.enu.allFinite() || !std::isfinite(fix.stamp)) __builtin_trap();
-    }
-  } catch (const lidar_slam::Error&) {
-  }
+  lidar_slam::fuzz::read_gps_fixes(folder);
   return 0;
 }

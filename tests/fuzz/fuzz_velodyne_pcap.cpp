@@ -5,9 +5,9 @@
 #include <cstdint>
 
 #include "fuzz_input_file.h"
+#include "fuzz_recording_checks.h"
 #include "lidar_slam/common/error.h"
 #include "lidar_slam/io/frame_source.h"
-#include "lidar_slam/io/gps_log.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = lidar_slam::fuzz::write_input("capture.pcap", data, size);
@@ -21,12 +21,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   } catch (const lidar_slam::Error&) {
   }
-  try {
-    const lidar_slam::GpsLog log = lidar_slam::read_gps_log(path);
-    for (const lidar_slam::GpsFix& fix : log.fixes) {
-      if (!fix.enu.allFinite() || !std::isfinite(fix.stamp)) __builtin_trap();
-    }
-  } catch (const lidar_slam::Error&) {
-  }
+  lidar_slam::fuzz::read_gps_fixes(path);
   return 0;
 }
