@@ -1,13 +1,16 @@
 // `lidar_slam eval` end to end through the binary: files written, exit codes, the gate.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "integration/cli_process.h"
 #include "lidar_slam/eval/reference.h"
@@ -314,6 +317,64 @@ TEST_F(EvalCliRealDrive, ExportedInsReferenceScoresTheSameAsTheOxtsLog) {
   EXPECT_NEAR(a["final_drift_m"].get<double>(), 2.3, 0.3);  // not the trivial zero
   expect_same_figures(a, b);
   EXPECT_EQ(b["alignment"]["mode"], a["alignment"]["mode"]);
+}
+
+/// Positions of a TUM file keyed by their stamp as written (the test's own reader, not
+/// read_tum: the check below must not share the project's code).
+std::map<std::string, Eigen::Vector3d> tum_positions(const fs::path& path) {
+  std::map<std::string, Eigen::Vector3d> out;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::string stamp;
+    Eigen::Vector3d p;
+    fields >> stamp >> p.x() >> p.y() >> p.z();
+    out[stamp] = p;
+  }
+  return out;
+}
+
+/// evo's APE (`evo_ape tum ref est -a`, translation part) written again: frames paired by equal
+/// stamps, the estimate moved by the least-squares rigid fit (Eigen's Umeyama, no scale), the
+/// RMSE of the position differences.
+double independent_ape_rmse(const fs::path& reference, const fs::path& estimate) {
+  const auto ref = tum_positions(reference);
+  const auto est = tum_positions(estimate);
+  std::vector<Eigen::Vector3d> a, b;
+  for (const auto& [stamp, p] : est) {
+    const auto it = ref.find(stamp);
+    if (it == ref.end()) continue;
+    a.push_back(p);
+    b.push_back(it->second);
+  }
+  Eigen::Matrix3Xd src(3, a.size()), dst(3, b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    src.col(static_cast<Eigen::Index>(i)) = a[i];
+    dst.col(static_cast<Eigen::Index>(i)) = b[i];
+  }
+  const Eigen::Matrix4d t = Eigen::umeyama(src, dst, false);
+  const Eigen::Matrix3Xd moved =
+      (t.topLeftCorner<3, 3>() * src).colwise() + t.topRightCorner<3, 1>();
+  return std::sqrt((moved - dst).colwise().squaredNorm().mean());
+}
+
+// The cross-check: the exported reference and the trajectory through an APE written
+// here, not the project's, give eval's own SE(3)-aligned ATE to 1e-6 m.
+TEST_F(EvalCliRealDrive, ExportedReferenceGivesEvalsAteThroughAnIndependentApe) {
+  const fs::path ref = dir_ / "ref.tum";
+  const fs::path est = dir_ / "oxts_lidar.tum";
+  const CliRun ins = run("eval --config " + std::string(LIDAR_SLAM_SOURCE_DIR) +
+                         "/configs/hdl64e_kitti.yaml --trajectory " + est.string() + " --gps " +
+                         drive_ + "/oxts --reference ins --align se3 --export-reference " +
+                         ref.string() + " --out " + (dir_ / "se3").string());
+  ASSERT_EQ(ins.code, 0) << ins.out;
+  const auto j = read_json(dir_ / "se3" / "result.json");
+  ASSERT_EQ(tum_positions(ref).size(), 154u);
+  const double ate = j["ate_rmse_m"].get<double>();
+  EXPECT_GT(ate, 0.1);  // the GPS-built path against the INS one: not the trivial zero
+  EXPECT_NEAR(independent_ape_rmse(ref, est), ate, 1e-6);
 }
 
 TEST_F(EvalCliRealDrive, InsReportSaysTheAttitudeCameFromTheReferenceAndTheErrorFromVelAccuracy) {
