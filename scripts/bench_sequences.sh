@@ -75,11 +75,11 @@ for stride in 1 2 5 10; do
     --gps "$drive/oxts"
 done
 
-simulated() {  # NAME SCENARIO_YAML FRAMES
+simulated() {  # NAME SCENARIO_YAML [FRAMES: a range for simulate --frames; empty: all]
   local sim="$out/sim/$1"
   wanted "$1" || return 0
   rm -rf "$sim"
-  "$bin" simulate --scenario "$2" --frames "$3" --out "$sim" >/dev/null 2>&1 || {
+  "$bin" simulate --scenario "$2" ${3:+--frames "$3"} --out "$sim" >/dev/null 2>&1 || {
     echo "bench_sequences: simulate $1 failed" >&2
     return 0
   }
@@ -88,7 +88,7 @@ simulated() {  # NAME SCENARIO_YAML FRAMES
 for f in "$here"/data_samples/scenarios/*.yaml; do
   s=$(basename "$f" .yaml)
   grep -qx "$s" "$out/scenarios.txt" 2>/dev/null || echo "$s" >>"$out/scenarios.txt"
-  simulated "$s" "$f" 0
+  simulated "$s" "$f"
 done
 
 # offroad_atv at one constant speed and sensor rate, cut to its first 200 m.

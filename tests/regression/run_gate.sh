@@ -23,7 +23,7 @@ WORK=${2:-"$BUILD/regression"}
 KITTI="$BUILD/data/kitti_2011_09_26_drive_0005"
 # The whole offroad trail (1152 frames, 670 m): over its first 200 frames lego leads, over the
 # whole of it refined drifts 0.456 % against lego's 2.647 %, the difference the gate must see.
-OFFROAD_FRAMES=0
+OFFROAD_FRAMES=""  # a range for simulate --frames; empty: the whole trail
 
 [[ -x "$BIN" ]] || { echo "run_gate: no lidar_slam binary in $BUILD" >&2; exit 2; }
 rm -rf "$WORK" && mkdir -p "$WORK"
@@ -47,7 +47,7 @@ simulated() {
   local name=$1 frames=$2
   local sim="$WORK/sim/$name"
   if ! "$BIN" simulate --scenario "$SOURCE/data_samples/scenarios/$name.yaml" --out "$sim" \
-      --frames "$frames" > "$WORK/$name.simulate.log" 2>&1; then
+      ${frames:+--frames "$frames"} > "$WORK/$name.simulate.log" 2>&1; then
     echo "run_gate: simulate $name failed:" >&2
     tail -5 "$WORK/$name.simulate.log" >&2
     record "$name" 1
@@ -60,7 +60,7 @@ simulated() {
 }
 
 start=$SECONDS
-simulated demo 0
+simulated demo ""
 simulated offroad_atv "$OFFROAD_FRAMES"
 # The same trajectories against the trail's RTK-GPS log (position only): the start attitude
 # and the drift's uncertainty as issue 17 accepts them, a few seconds of `eval` (no SLAM run).
