@@ -3,6 +3,7 @@
 // input Error or hands out frames and fixes made of finite numbers. One home for the checks
 // the bag, pcap and GPS-log targets share.
 #include <cmath>
+#include <cstddef>
 #include <string>
 
 #include "lidar_slam/common/error.h"
