@@ -31,6 +31,23 @@ std::size_t lines_in(const fs::path& file) {
   return n;
 }
 
+/// `run` on the first 4 frames of `drive` from `bag`'s `topic` gives the trajectory, KITTI poses
+/// and times of the same frames from the PCD folder, byte for byte (into out/bag and out/pcd).
+void expect_bag_runs_as_the_pcd_frames(const std::string& bag, const std::string& topic,
+                                       const std::string& drive, const fs::path& out) {
+  const std::string config = kSource + "/configs/hdl64e_kitti.yaml";
+  const Outcome from_bag = run_cli({"run", "--quiet", "--config", config, "--input", bag, "--topic",
+                                    topic, "--out", (out / "bag").string()});
+  ASSERT_EQ(from_bag.code, 0) << from_bag.err;
+  const Outcome from_pcd = run_cli({"run", "--quiet", "--config", config, "--input", drive,
+                                    "--frames", "0:4", "--out", (out / "pcd").string()});
+  ASSERT_EQ(from_pcd.code, 0) << from_pcd.err;
+  EXPECT_EQ(lines_in(out / "bag" / "trajectory.tum"), 4U);
+  for (const char* file : {"trajectory.tum", "trajectory.kitti", "times.txt"}) {
+    EXPECT_EQ(testing::bytes(out / "bag" / file), testing::bytes(out / "pcd" / file)) << file;
+  }
+}
+
 TEST(RecordingsCli, RunOnTheHdl32eCaptureGivesOnePosePerSweep) {
   const fs::path out = testing::scratch_dir("recordings_cli", "hdl32");
   const Outcome o = run_cli({"run", "--quiet", "--config", kSource + "/configs/hdl32e.yaml",
@@ -61,17 +78,8 @@ TEST(RecordingsCli, KittiPointCloud2BagRunsToTheSamePosesAsThePcdFolder) {
   const std::string write =
       "python3 " + kSource + "/tests/fixtures/write_ros2_bag.py kitti " + drive + " 4 " + bag;
   ASSERT_EQ(std::system(write.c_str()), 0) << write;
+  ASSERT_NO_FATAL_FAILURE(expect_bag_runs_as_the_pcd_frames(bag, "/kitti/points", drive, out));
   const std::string config = kSource + "/configs/hdl64e_kitti.yaml";
-  const Outcome from_bag = run_cli({"run", "--quiet", "--config", config, "--input", bag, "--topic",
-                                    "/kitti/points", "--out", (out / "bag").string()});
-  ASSERT_EQ(from_bag.code, 0) << from_bag.err;
-  const Outcome from_pcd = run_cli({"run", "--quiet", "--config", config, "--input", drive,
-                                    "--frames", "0:4", "--out", (out / "pcd").string()});
-  ASSERT_EQ(from_pcd.code, 0) << from_pcd.err;
-  EXPECT_EQ(lines_in(out / "bag" / "trajectory.tum"), 4U);
-  for (const char* file : {"trajectory.tum", "trajectory.kitti", "times.txt"}) {
-    EXPECT_EQ(testing::bytes(out / "bag" / file), testing::bytes(out / "pcd" / file)) << file;
-  }
   // The same frames in an MCAP bag folder written by @mcap/core (zstd chunks, indexed).
   const fs::path folder = out / "mcap_bag";
   fs::create_directories(folder);
@@ -126,17 +134,7 @@ TEST(RecordingsCli, KittiRos1BagRunsToTheSamePosesAsThePcdFolder) {
                             out.string() + " lz4:4";
   ASSERT_EQ(std::system(write.c_str()), 0) << write;
   const std::string bag = (out / "kitti_lz4.bag").string();
-  const std::string config = kSource + "/configs/hdl64e_kitti.yaml";
-  const Outcome from_bag = run_cli({"run", "--quiet", "--config", config, "--input", bag, "--topic",
-                                    "/velodyne_points", "--out", (out / "bag").string()});
-  ASSERT_EQ(from_bag.code, 0) << from_bag.err;
-  const Outcome from_pcd = run_cli({"run", "--quiet", "--config", config, "--input", drive,
-                                    "--frames", "0:4", "--out", (out / "pcd").string()});
-  ASSERT_EQ(from_pcd.code, 0) << from_pcd.err;
-  EXPECT_EQ(lines_in(out / "bag" / "trajectory.tum"), 4U);
-  for (const char* file : {"trajectory.tum", "trajectory.kitti", "times.txt"}) {
-    EXPECT_EQ(testing::bytes(out / "bag" / file), testing::bytes(out / "pcd" / file)) << file;
-  }
+  ASSERT_NO_FATAL_FAILURE(expect_bag_runs_as_the_pcd_frames(bag, "/velodyne_points", drive, out));
   EXPECT_NE(testing::bytes(out / "bag" / "run.json")
                 .find("PointCloud2 header stamps of "
                       "/velodyne_points (4 messages, "
